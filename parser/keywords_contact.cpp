@@ -35,7 +35,8 @@ std::vector<CardSpec> contact_cards() {
 
 void register_contact_keywords(KeywordRegistry& reg) {
   for (const char* name : {"*CONTACT_AUTOMATIC_SURFACE_TO_SURFACE", "*CONTACT_AUTOMATIC_SINGLE_SURFACE",
-                           "*CONTACT_NODES_TO_SURFACE", "*CONTACT_AUTOMATIC_NODES_TO_SURFACE"}) {
+                           "*CONTACT_NODES_TO_SURFACE", "*CONTACT_AUTOMATIC_NODES_TO_SURFACE",
+                           "*CONTACT_SURFACE_TO_SURFACE"}) {
     reg.add({.name = name,
              .category = Category::Contact,
              .options = kIdTitle,

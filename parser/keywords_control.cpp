@@ -85,6 +85,26 @@ void register_control_keywords(KeywordRegistry& reg) {
                            I("DISEN", 1)})},
            .summary = "which energies enter the balance"});
 
+  reg.add({.name = "*CONTROL_CONTACT",
+           .category = Category::Control,
+           .cards = {optional({R("SLSFAC", 0.1, Unit::None, "penalty stiffness scale (0 -> 0.1)"), R("RWPNAL", 0),
+                               I("ISLCHK", 1), I("SHLTHK", 0, Unit::None, "shell thickness in non-automatic contacts"),
+                               I("PENOPT", 1, Unit::None, "stiffness: 0/1 min(node, segment), 2 segment, 3 node"),
+                               I("THKCHG", 0), I("ORIEN", 1), I("ENMASS", 0)}),
+                     optional({I("USRSTR", 0), I("USRFRC", 0), I("NSBCS", 0), I("INTERM", 0), R("XPENE", 4),
+                               I("SSTHK", 0, Unit::None, "0: single-surface shell thickness <= 0.4 x shortest edge"),
+                               I("ECDT", 0), I("TIEDPRJ", 0)}),
+                     optional({R("SFRIC", 0), R("DFRIC", 0), R("EDC", 0), R("VFC", 0), R("TH", 0), R("TH_SF", 0),
+                               R("PEN_SF", 0), R("PTSCL", 1)}),
+                     optional({I("IGNORE", 0, Unit::None, "initial penetrations: 0 pushed out, 1/2 tracked"),
+                               I("FRCENG", 0), I("SKIPRWG", 0), I("OUTSEG", 0), I("SPOTSTP", 0), I("SPOTDEL", 0),
+                               R("SPOTHIN", 0)}),
+                     optional({I("ISYM", 0), I("NSEROD", 0), I("RWGAPS", 1), R("RWGDTH", 0), R("RWKSF", 1),
+                               I("ICOV", 0), R("SWRADF", 0), I("ITHOFF", 0)}),
+                     optional({I("SHLEDG", 0), I("PSTIFF", 0), I("ITHCNT", 0), I("TDCNOF", 0), I("FTALL", 0), Unused(),
+                               I("SHLTRW", 0)})},
+           .summary = "contact defaults: penalty scale SLSFAC, shell thickness, stiffness option"});
+
   reg.add({.name = "*CONTROL_ALE",
            .category = Category::Control,
            .cards = {card({I("DCT", 1), I("NADV", 1, Unit::None, "cycles between advections"),

@@ -429,7 +429,7 @@ class Reader {
     const std::string& name = b.kw.name;
     if (name == "*KEYWORD" || name == "*KEYWORD_ID" || name == "*KEYWORD_JOBID") return handle_keyword(b);
     if (name == "*TITLE") {
-      if (!b.cards.empty()) deck_.title = clean_text(trim(b.cards[0].text.substr(0, 80)));
+      if (!b.cards.empty()) deck_.title = trim(clean_text(b.cards[0].text.substr(0, 80)));
       return;
     }
     if (name == "*COMMENT") return;
@@ -957,7 +957,7 @@ class Reader {
     };
     if (r.options & kOptTitle) {
       if (!need("title")) return false;
-      r.title = clean_text(trim(b.cards[pos].text.substr(0, std::min<std::size_t>(80, b.cards[pos].text.size()))));
+      r.title = trim(clean_text(b.cards[pos].text.substr(0, std::min<std::size_t>(80, b.cards[pos].text.size()))));
       ++pos;
     }
     if (r.options & kOptId) {

@@ -1,13 +1,210 @@
-// Contact: refused until the penalty contact is implemented (this file is replaced by it).
+// *CONTACT_* records -> penalty contact interactions: which sides, which options, and a clear refusal
+// (keyword location, field, what is supported) for every option that would change the physics and is
+// not implemented. *CONTROL_CONTACT supplies SLSFAC, SHLTHK, PENOPT and SSTHK.
 #include "solver/contact.hpp"
 
+#include <fmt/format.h>
+
+#include "solver/contact_penalty.hpp"
 #include "solver/model.hpp"
 
 namespace valsalva::solver {
 
-void build_contacts(const deck::Deck& deck, Model& model) {
-  for (const deck::Record* r : deck.of(deck::Category::Contact))
-    throw ModelError(deck.location(r->loc), r->keyword + " is read but contact is not solved yet");
+using deck::Record;
+
+namespace {
+
+struct Globals {
+  double slsfac = 0.1;
+  int shlthk = 0;  ///< non-automatic contacts: 0 shell thickness ignored, 1/2 considered
+  int penopt = 1;
+  int ssthk = 0;   ///< 0: single-surface shell thickness at most 0.4 x the shortest edge
+  int ignore = 0;
+};
+
+Globals globals(const deck::Deck& d, std::vector<std::string>* warnings) {
+  Globals g;
+  const Record* r = d.first("*CONTROL_CONTACT");
+  if (!r) return g;
+  auto where = d.location(r->loc);
+  if (r->num("SLSFAC") > 0) g.slsfac = r->num("SLSFAC");
+  if (r->num("SLSFAC") < 0)
+    throw ModelError(where, "*CONTROL_CONTACT field SLSFAC < 0 (a curve) is not supported; expected a factor > 0");
+  g.shlthk = static_cast<int>(r->integer("SHLTHK"));
+  g.penopt = static_cast<int>(r->integer("PENOPT"));
+  if (g.penopt < 0 || g.penopt > 3)
+    throw ModelError(where, fmt::format("*CONTROL_CONTACT field PENOPT = {} is not implemented; expected 0 or 1 "
+                                        "(smaller of node and segment stiffness), 2 (segment) or 3 (node)",
+                                        g.penopt));
+  g.ssthk = static_cast<int>(r->integer("SSTHK"));
+  g.ignore = static_cast<int>(r->integer("IGNORE"));
+  (void)warnings;
+  return g;
+}
+
+/// A contact field that must keep its default: refuse it otherwise, saying what it is.
+struct Fixed {
+  const char* field;
+  double def;
+  const char* what;
+};
+
+// Fields of the optional cards A-G this implementation does not honour and that change the
+// physics when set. SOFT = 2-only fields (LCIDAB, MAXPAR, SBOPT, DEPTH, DPRFAC, EDGEK, FLANGL,
+// SHAREC), IGAP (implicit) and output-only fields (DTPCHK, CPARM8, 2DBINR) are ignored.
+constexpr Fixed kFixed[] = {
+    {"ISYM", 0, "symmetry-plane treatment"},     {"SLDSTF", 0, "solid stiffness override"},
+    {"CID_RCF", 0, "rcforc in a local system"}, {"Q2TRI", 0, "quadrilateral splitting"},
+    {"SFNBR", 0, "neighbour-segment stiffness"}, {"FNLSCL", 0, "nonlinear penalty scale"},
+    {"DNLSCL", 0, "nonlinear penalty depth"},   {"TCSO", 0, "shell-offset-only thickness"},
+    {"TIEDID", 0, "tied-contact offsets"},      {"SHLEDG", 0, "square shell edges"},
+    {"IPBACK", 0, "tied backup"},               {"SRNDE", 0, "rounded solid edges"},
+    {"ICOR", 0, "coefficient of restitution"},  {"FTORQ", 0, "friction torque"},
+    {"REGION", 0, "contact region"},            {"PSTIFF", 0, "part-based stiffness"},
+    {"IGNROFF", 0, "ignoring offsets"},         {"SSFTYP", 0, "stiffness type"},
+    {"SWTPR", 0, "tied pressure"},              {"TETFAC", 0, "tetrahedron stiffness factor"},
+    {"SHLOFF", 0, "shell offsets"},
+};
+
+class Reader {
+ public:
+  Reader(const deck::Deck& d, const Record& r) : r_(r), where_(d.location(r.loc)) {}
+  [[noreturn]] void fail(const std::string& msg) const { throw ModelError(where_, r_.keyword + " " + msg); }
+  double num(const char* f) const { return r_.num(f); }
+  int integer(const char* f) const { return static_cast<int>(r_.integer(f)); }
+  bool given(const char* f) const { return r_.is_given(f); }
+  const std::string& where() const { return where_; }
+
+ private:
+  const Record& r_;
+  std::string where_;
+};
+
+}  // namespace
+
+void build_contacts(const deck::Deck& deck, Model& model, std::vector<std::string>* warnings) {
+  const auto records = deck.of(deck::Category::Contact);
+  if (records.empty()) return;
+  const Globals g = globals(deck, warnings);
+  contact::SurfaceBuilder surfaces(deck, model);
+  bool warned_ignore = false;
+  for (const Record* rp : records) {
+    const Record& r = *rp;
+    const Reader in(deck, r);
+    const std::string& name = r.spec->name;
+    contact::PenaltyOptions o;
+    o.id = r.option_id;
+    o.keyword = r.keyword;
+    o.title = r.title;
+    const bool automatic = name.find("_AUTOMATIC_") != std::string::npos;
+    if (name == "*CONTACT_AUTOMATIC_SINGLE_SURFACE")
+      o.kind = contact::PenaltyOptions::Kind::SingleSurface;
+    else if (name == "*CONTACT_AUTOMATIC_SURFACE_TO_SURFACE" || name == "*CONTACT_SURFACE_TO_SURFACE")
+      o.kind = contact::PenaltyOptions::Kind::SurfaceToSurface;
+    else if (name == "*CONTACT_NODES_TO_SURFACE" || name == "*CONTACT_AUTOMATIC_NODES_TO_SURFACE")
+      o.kind = contact::PenaltyOptions::Kind::NodesToSurface;
+    else
+      in.fail("is read but not solved; run solves *CONTACT_AUTOMATIC_SINGLE_SURFACE, "
+              "*CONTACT_(AUTOMATIC_)SURFACE_TO_SURFACE and *CONTACT_(AUTOMATIC_)NODES_TO_SURFACE");
+
+    // Card 1.
+    if (in.integer("SABOXID") != 0 || in.integer("SBBOXID") != 0)
+      in.fail("fields SABOXID/SBBOXID: boxes limiting the surfaces are not supported; expected 0");
+    // Card 2.
+    o.fs = in.num("FS");
+    o.fd = in.num("FD");
+    o.dc = in.num("DC");
+    o.vdc = in.num("VDC");
+    if (o.fs < 0 || o.fs == 2)
+      in.fail(fmt::format("field FS = {}: friction from *PART_CONTACT or a table is not supported; expected a "
+                          "static coefficient >= 0", o.fs));
+    if (o.fd < 0 || o.dc < 0 || o.vdc < 0)
+      in.fail("fields FD, DC, VDC: expected values >= 0");
+    if (in.num("VC") != 0)
+      in.fail(fmt::format("field VC = {}: the viscous friction limit is not implemented; expected 0", in.num("VC")));
+    if (in.integer("PENCHK") != 0)
+      in.fail(fmt::format("field PENCHK = {}: the small-penetration check is not implemented; expected 0",
+                          in.integer("PENCHK")));
+    o.birth = in.num("BT");
+    o.death = in.num("DT") == 0 ? 1e20 : in.num("DT");
+    // Card 3.
+    const double sfs = in.num("SFSA"), sfm = in.num("SFSB");
+    const double sst = in.num("SAST"), mst = in.num("SBST");
+    const double sfst = in.num("SFSAT"), sfmt = in.num("SFSBT");
+    o.fsf = in.num("FSF");
+    if (sfs <= 0 || sfm <= 0 || sfst <= 0 || sfmt <= 0 || o.fsf < 0)
+      in.fail("fields SFSA, SFSB, SFSAT, SFSBT: expected scale factors > 0 (FSF >= 0)");
+    if (sst < 0 || mst < 0)
+      in.fail("fields SAST/SBST < 0 are not supported; expected a contact thickness >= 0 (0: from the shells)");
+    // Card A.
+    o.soft = in.integer("SOFT");
+    if (o.soft != 0 && o.soft != 1)
+      in.fail(fmt::format("field SOFT = {} is not implemented; supported: 0 (stiffness from the bulk modulus) and 1 "
+                          "(soft constraint: also from nodal mass and time step)",
+                          o.soft));
+    o.sofscl = in.num("SOFSCL") > 0 ? in.num("SOFSCL") : 0.1;
+    o.bsort = in.integer("BSORT") > 0 ? in.integer("BSORT") : 0;
+    if (in.integer("FRCFRQ") > 1)
+      in.fail(fmt::format("field FRCFRQ = {}: friction is updated every cycle; expected 0 or 1", in.integer("FRCFRQ")));
+    // Card B.
+    const double penmax = in.num("PENMAX") > 0 ? in.num("PENMAX") : 0.4;
+    const int thkopt = in.integer("THKOPT"), shlthk = in.integer("SHLTHK");
+    if (thkopt < 0 || thkopt > 2) in.fail(fmt::format("field THKOPT = {}: expected 0, 1 or 2", thkopt));
+    const int i2d3d = in.integer("I2D3D");
+    const double sldthk = in.num("SLDTHK");
+    // Card C.
+    o.dtstif = in.num("DTSTIF") > 0 ? in.num("DTSTIF") : 0;
+    const int ignore = in.integer("IGNORE") != 0 ? in.integer("IGNORE") : g.ignore;
+    if (ignore != 0 && warnings && !warned_ignore) {
+      warnings->push_back(fmt::format("{}: {} IGNORE = {}: initial penetrations are not tracked; they are pushed "
+                                      "out by the penalty forces from t = 0",
+                                      in.where(), r.keyword, ignore));
+      warned_ignore = true;
+    }
+    // Cards E: the frictional stiffness scale.
+    o.fricsf = in.num("FRICSF") > 0 ? in.num("FRICSF") : 1.0;
+    for (const Fixed& f : kFixed)
+      if (in.given(f.field) && in.num(f.field) != f.def)
+        in.fail(fmt::format("field {} = {}: {} is not implemented; expected {}", f.field, in.num(f.field), f.what,
+                            f.def));
+    o.penopt = g.penopt;
+
+    // Surfaces. Automatic contacts act on both faces of shells and always offset by the thickness;
+    // the older types are one-sided and offset only with SHLTHK (card B, else *CONTROL_CONTACT) or
+    // THKOPT = 1.
+    const bool offsets = automatic || thkopt == 1 || (thkopt == 0 && (shlthk > 0 || (shlthk == 0 && g.shlthk > 0)));
+    contact::SurfaceOptions so;
+    so.two_sided = automatic;
+    so.shell_offsets = offsets;
+    so.slsfac = g.slsfac;
+    so.solid_thickness = sldthk;
+    so.penmax = penmax;
+    so.prefer_solid = i2d3d == 1;
+    so.limit_thickness = o.kind == contact::PenaltyOptions::Kind::SingleSurface && g.ssthk == 0;
+    contact::SurfaceOptions sa = so, sb = so;
+    sa.thickness = sst;
+    sa.thickness_scale = sfst;
+    sa.stiffness_scale = sfs;
+    sb.thickness = mst;
+    sb.thickness_scale = sfmt;
+    sb.stiffness_scale = sfm;
+
+    contact::SurfaceSpec a{in.integer("SURFATYP"), r.integer("SURFA"), "SURFA",
+                           o.kind == contact::PenaltyOptions::Kind::NodesToSurface};
+    contact::SurfaceSpec b{in.integer("SURFBTYP"), r.integer("SURFB"), "SURFB", false};
+    contact::Surface A, B;
+    if (o.kind == contact::PenaltyOptions::Kind::SingleSurface) {
+      if (a.id == 0) a.type = 5;  // SURFA = 0: every part
+      A = surfaces.build(r, a, sa);
+    } else {
+      if (a.id == 0 && a.type != 5) in.fail("field SURFA = 0: expected the id of the tracked side's set or part");
+      if (b.id == 0 && b.type != 5) in.fail("field SURFB = 0: expected the id of the reference side's set or part");
+      A = surfaces.build(r, a, sa);
+      B = surfaces.build(r, b, sb);
+    }
+    model.interactions.push_back(std::make_unique<contact::PenaltyContact>(model, std::move(o), std::move(A),
+                                                                           std::move(B)));
+  }
 }
 
 }  // namespace valsalva::solver

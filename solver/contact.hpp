@@ -2,6 +2,8 @@
 // built from the Deck into the Model, and called by the time loop once per step to add penalty forces.
 #pragma once
 
+#include <array>
+#include <cstddef>
 #include <memory>
 #include <string>
 #include <vector>
@@ -13,20 +15,39 @@ namespace valsalva::solver {
 struct Model;
 struct State;
 
+/// Resultants of an interaction at its last add_forces() call (for rcforc and the tests).
+struct InteractionResultants {
+  std::array<double, 3> slave{0, 0, 0};   ///< total force on the tracked ("slave") side
+  std::array<double, 3> master{0, 0, 0};  ///< total force on the reference ("master") side
+  double max_penetration = 0;             ///< largest penetration in contact (length)
+  std::size_t active = 0;                 ///< node-segment pairs in contact
+};
+
 /// Something that adds forces to the nodes once per step from the current configuration (contact
 /// today). It owns whatever search structures it needs; add_forces() must not allocate after its
-/// first call (buffers sized once, reused).
+/// first call (buffers sized once, reused; rare growth is allowed where an implementation says so).
+///
+/// Its state (friction history, search lists) lives in the Model: one Solver at a time may use a
+/// Model's interactions. A call with s.cycle == 0 (Solver::initialize) starts them afresh, so a Model
+/// can still be run again with a new State.
 class Interaction {
  public:
   virtual ~Interaction() = default;
-  /// Adds forces to s.ex/ey/ez (external-force arrays) for the configuration s.x/y/z at time t.
-  /// `energy` accumulates the work of the interaction (penalty/sliding energy) over the step.
-  virtual void add_forces(const Model& m, State& s, double t, double dt, double& energy) = 0;
+  /// Adds forces to s.ex/ey/ez (external-force arrays) for the configuration s.x/y/z at time t; dt is
+  /// the step that led to t (0 at initialisation), `threads` the solver's OpenMP threads.
+  /// Contact forces are internal to the model: the time loop books all of ex . v as external work, so
+  /// the interaction takes its own work back out of s.energy.external and accumulates the energy it
+  /// stores or dissipates (penalty + friction + damping: LS-DYNA's sliding energy) in `energy`.
+  virtual void add_forces(const Model& m, State& s, double t, double dt, int threads, double& energy) = 0;
   virtual std::string describe() const = 0;
+  virtual deck::Id id() const { return 0; }
+  virtual InteractionResultants resultants() const { return {}; }
 };
 
 /// Builds the contact interactions of the deck into model.interactions. Throws ModelError (with the
-/// keyword's location) for options that are not implemented.
-void build_contacts(const deck::Deck& deck, Model& model);
+/// keyword's location) for options that are not implemented. Needs the element blocks, masses and
+/// materials of `model` (call after they are built). `warnings` (if given) receives options that are
+/// accepted but only approximately honoured.
+void build_contacts(const deck::Deck& deck, Model& model, std::vector<std::string>* warnings = nullptr);
 
 }  // namespace valsalva::solver

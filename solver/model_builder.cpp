@@ -103,7 +103,7 @@ class Builder {
     loads();
     initial_velocity();
     walls();
-    build_contacts(d_, *m_);
+    build_contacts(d_, *m_, &warnings);
     damping();
     outputs();
     return std::move(m_);

@@ -510,7 +510,7 @@ void Solver::external_forces(double t) {
     }
   }
   // Contact and other configuration-dependent forces.
-  for (const auto& in : m_.interactions) in->add_forces(m_, s_, t, s_.dt, s_.energy.contact);
+  for (const auto& in : m_.interactions) in->add_forces(m_, s_, t, s_.dt, threads_, s_.energy.contact);
   for (const NodalLoad& nl : m_.nodal_loads) {
     const double f = nl.scale * nl.curve->eval(t);
     for (std::int32_t i : nl.nodes) {
