@@ -55,6 +55,9 @@ struct ShellBatch {
   double* lambda3 = nullptr;  ///< in/out: thickness stretch (start value = last step's), n
   double* sigma = nullptr;    ///< out: Cauchy stress (xx, yy, xy), 3 x n
   double* c2 = nullptr;       ///< out: squared plane-stress wave speed, n
+  /// False: c2 is not needed this call (the kernel reuses its last value); laws whose c2 costs more
+  /// than the stress (the generic plane-stress tangent) may then skip it.
+  bool want_c2 = true;
 };
 
 class Material {

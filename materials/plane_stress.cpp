@@ -112,6 +112,16 @@ void Material::shell_stress(ShellBatch& b) const {
     }
     have_slope = true;
   }
+  if (!b.want_c2) {
+    for (int i = 0; i < n; ++i) {
+      b.sigma[i] = s0[i];
+      b.sigma[n + i] = s0[n + i];
+      b.sigma[2 * n + i] = s0[3 * n + i];
+      b.lambda3[i] = lam[i];
+    }
+    return;
+  }
+
   if (!have_slope) {
     for (int k = 0; k < 9 * n; ++k) Fp[k] = F[k];
     for (int i = 0; i < n; ++i) Fp[8 * n + i] = lam[i] * (1.0 + kStep);

@@ -34,7 +34,13 @@ struct StepInfo {
   double time = 0;   ///< time of the new configuration
   double dt2ms = 0;  ///< mass scaling target step (0: off; < 0 only where needed; > 0 all elements)
   double tssfac = 0.9;
+  long long cycle = 0;  ///< cycle number of the new configuration (0 at initialisation)
 };
+
+/// Shells of laws whose wave speed needs a tangent (hyperelastic plane stress) refresh it every
+/// this many cycles and reuse it in between: the strain changes by ~1e-5 per cycle, so c^2 moves by
+/// far less than the TSSFAC margin, and it halves the cost of such shells.
+constexpr long long kShellWaveSpeedRefresh = 4;
 
 BatchResult solid_batch(const SolidBlock& blk, SolidBlockState& st, std::size_t batch, const NodeView& nv,
                         double* corner_f, const StepInfo& step);

@@ -166,6 +166,9 @@ BatchResult shell_batch(const ShellBlock& blk, ShellBlockState& st, std::size_t 
     l3avg[l] = 0;
   }
   alignas(64) double Dz[3][L], c2[L];
+  double* c2_last = &st.c2[b * L];
+  bool want_c2 = step.cycle % kShellWaveSpeedRefresh == 0;
+  for (int l = 0; l < L; ++l) want_c2 = want_c2 || !(c2_last[l] > 0);
   for (int g = 0; g < nip; ++g) {
     const double zt = blk.gauss_z[g], w = blk.gauss_w[g];
     double* F = &st.F[((b * nip + g) * 4) * L];
@@ -205,6 +208,7 @@ BatchResult shell_batch(const ShellBlock& blk, ShellBlockState& st, std::size_t 
     sb.lambda3 = lam;
     sb.sigma = sig;
     sb.c2 = c2;
+    sb.want_c2 = want_c2;
     m.shell_stress(sb);
 #pragma omp simd
     for (int l = 0; l < L; ++l) {
@@ -213,9 +217,15 @@ BatchResult shell_batch(const ShellBlock& blk, ShellBlockState& st, std::size_t 
         N[c][l] += w * th[l] * sig[c * L + l];
         M[c][l] += w * th[l] * z * sig[c * L + l];
       }
-      c2max[l] = std::max(c2max[l], c2[l]);
+      if (want_c2) c2max[l] = std::max(c2max[l], c2[l]);
       l3avg[l] += w * lam[l];
     }
+  }
+  for (int l = 0; l < L; ++l) {
+    if (want_c2)
+      c2_last[l] = c2max[l];
+    else
+      c2max[l] = c2_last[l];
   }
   // Transverse shear (hypoelastic, shear factor SHRF).
   double* sh = &st.shear[at(b, 2, 0)];
@@ -411,6 +421,7 @@ void init_shell_state(const ShellBlock& blk, ShellBlockState& st) {
   st.resultants.assign(n * 8, 0.0);
   st.frame.assign(n * 9, 0.0);
   st.added_mass.assign(n, 0.0);
+  st.c2.assign(n, 0.0);
   st.eint.assign(n, 0.0);
   st.ehg.assign(n, 0.0);
 }

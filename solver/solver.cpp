@@ -346,6 +346,7 @@ void Solver::internal_forces() {
   si.time = s_.time;
   si.dt2ms = m_.controls.dt2ms;
   si.tssfac = m_.controls.tssfac;
+  si.cycle = s_.cycle;
   const std::size_t ns = m_.solids.size();
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads_)
   for (std::size_t w = 0; w < work_.size(); ++w) {

@@ -32,6 +32,7 @@ struct ShellBlockState {
   std::vector<double> frame;    ///< batches x 9 x kLanes: local frame (e1, e2, e3) for output of stresses
   std::vector<double> added_mass;
   std::vector<double> eint, ehg;
+  std::vector<double> c2;       ///< batches x kLanes: largest c^2 over the points, last computed
 };
 
 /// Where the time step comes from.
