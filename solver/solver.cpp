@@ -155,7 +155,7 @@ bool Solver::step() {
   const bool damped = m_.damping.any();
 
   // 1. Velocities v^{n+1/2} (mass-proportional damping by the central-difference form).
-  Partials part(partial_, n, 2);
+  Partials part(partial_, n, 1);
 #pragma omp parallel for schedule(static) num_threads(threads_)
   for (std::size_t ch = 0; ch < part.chunks(); ++ch) {
     double* acc = part.of(ch);
@@ -195,12 +195,9 @@ bool Solver::step() {
           *w[c] = wn;
         }
       }
-      // External power with the old external force (first half of the work trapezoid).
-      acc[1] += s_.ex[i] * *v[0] + s_.ey[i] * *v[1] + s_.ez[i] * *v[2];
     }
   }
   s_.energy.damping += part.sum(0);
-  const double p_old = part.sum(1);
 
   // 2. Prescribed motion, fixed degrees of freedom, rigid walls.
   apply_motion(t_new, dt, dt_avg);
@@ -216,6 +213,12 @@ bool Solver::step() {
     if (f & 32) s_.wz[i] = 0;
   }
   apply_walls(t_new);
+  // External power of the old external force on v^{n+1/2} as constrained (first half of the work
+  // trapezoid): on the free velocity, a pressure on a held node would book F^2 dt^2 / m of work
+  // every step that nothing absorbs (a closed valve leaflet pressed on its symmetry walls, the
+  // wall nodes held on the cut planes).
+  double p_old = 0;  // serial sum: the same bits at every thread count
+  for (std::size_t i = 0; i < n; ++i) p_old += s_.ex[i] * s_.vx[i] + s_.ey[i] * s_.vy[i] + s_.ez[i] * s_.vz[i];
 
   // 3. Positions x^{n+1}.
 #pragma omp parallel for schedule(static) num_threads(threads_)

@@ -147,3 +147,43 @@ TEST(TimeStep, ShellIsAreaOverLongestSide) {
   // Triangle: (1 + beta) A / longest side with beta = 1: 2 x 1 / sqrt(5).
   EXPECT_NEAR(t.s().dt, 0.9 * 2.0 * 1.0 / std::sqrt(5.0) / cp, 1e-6 * t.s().dt);
 }
+
+// Loads on held degrees of freedom do no work. A block whose nodes are all held in z by SPCs
+// carries z forces on its top face: nothing moves, so the external work stays exactly 0 (it grew
+// by F^2 dt^2 / m per step when the power was taken on the unconstrained velocity). The same block
+// pressed onto a rigid wall by the same forces: the work done equals the energy stored in the
+// compressed block (total energy ratio 1 within 1 %: the ringing is damped by the rigid wall only
+// through bulk viscosity, so the balance is checked, not the rest state).
+TEST(Kinematics, LoadsOnHeldNodesDoNoWork) {
+  st::Grid g{2, 2, 2, 1, 1, 1};
+  std::vector<int> all, top;
+  for (int k = 0; k <= g.nz; ++k)
+    for (int j = 0; j <= g.ny; ++j)
+      for (int i = 0; i <= g.nx; ++i) {
+        all.push_back(g.id(i, j, k));
+        if (k == g.nz) top.push_back(g.id(i, j, k));
+      }
+  const std::string common = st::elastic(1, 7.85e-9, 210000.0, 0.3) + "*SECTION_SOLID\n         1         1\n" +
+                             "*PART\nblock\n         1         1         1\n" + st::hex_mesh(g) +
+                             st::node_set(2, top) + "*LOAD_NODE_SET\n         2         3         1    -100.0\n" +
+                             st::curve(1, {{0, 1}, {1, 1}});
+  {
+    st::Run r(st::header(2e-4) + common + st::node_set(1, all) +
+              "*BOUNDARY_SPC_SET\n         1         0         0         0         1\n*END\n");
+    r.until(2e-4);
+    EXPECT_EQ(r.s().energy.external, 0.0);
+    EXPECT_EQ(r.s().energy.internal, 0.0);
+  }
+  {
+    st::Run r(st::header(2e-4) + common +
+              "*RIGIDWALL_PLANAR\n         0\n       0.0       0.0       0.0       0.0       0.0       1.0\n*END\n");
+    r.until(2e-4);
+    const auto& e = r.s().energy;
+    EXPECT_GT(e.external, 0.0);
+    EXPECT_NEAR(e.total(), e.external, 0.01 * e.external)
+        << "kinetic " << e.kinetic << " internal " << e.internal << " hourglass " << e.hourglass << " rigid wall "
+        << e.rigidwall;
+    std::printf("block on a rigid wall: external %.4g, kinetic %.4g, internal %.4g, hourglass %.4g, wall %.4g\n",
+                e.external, e.kinetic, e.internal, e.hourglass, e.rigidwall);
+  }
+}
