@@ -311,32 +311,53 @@ void Solver::apply_motion(double t_new, double dt, double dt_avg) {
   s_.energy.external += work;
 }
 
+// Sweeps over the rigid walls per step: corner contacts converge by (cos angle)^2 per sweep.
+constexpr int kWallSweeps = 8;
+
 void Solver::apply_walls(double t_new) {
   const double dt = s_.dt;
   const double dt_avg = s_.cycle == 0 ? 0.5 * dt : 0.5 * (s_.dt_prev + dt);
   double absorbed = 0;
-  for (const RigidWall& w : m_.walls) {
-    if (t_new < w.birth || t_new > w.death) continue;
-    const double* N = w.normal.data();
-    for (std::int32_t i : w.nodes) {
-      const double px = s_.x[i] + dt * s_.vx[i] - w.point[0], py = s_.y[i] + dt * s_.vy[i] - w.point[1],
-                   pz = s_.z[i] + dt * s_.vz[i] - w.point[2];
-      const double d = px * N[0] + py * N[1] + pz * N[2];
-      if (d >= 0) continue;
-      if (w.finite) {
-        const double* E = w.edge.data();
-        const double m2[3] = {N[1] * E[2] - N[2] * E[1], N[2] * E[0] - N[0] * E[2], N[0] * E[1] - N[1] * E[0]};
-        const double sl = px * E[0] + py * E[1] + pz * E[2], sm = px * m2[0] + py * m2[1] + pz * m2[2];
-        if (sl < 0 || sl > w.len_l || sm < 0 || sm > w.len_m) continue;
+  // One sweep over the walls; true if it moved a node.
+  auto sweep = [&] {
+    bool corrected = false;
+    for (const RigidWall& w : m_.walls) {
+      if (t_new < w.birth || t_new > w.death) continue;
+      const double* N = w.normal.data();
+      for (std::int32_t i : w.nodes) {
+        const double px = s_.x[i] + dt * s_.vx[i] - w.point[0], py = s_.y[i] + dt * s_.vy[i] - w.point[1],
+                     pz = s_.z[i] + dt * s_.vz[i] - w.point[2];
+        const double d = px * N[0] + py * N[1] + pz * N[2];
+        if (d >= 0) continue;
+        if (w.finite) {
+          const double* E = w.edge.data();
+          const double m2[3] = {N[1] * E[2] - N[2] * E[1], N[2] * E[0] - N[0] * E[2], N[0] * E[1] - N[1] * E[0]};
+          const double sl = px * E[0] + py * E[1] + pz * E[2], sm = px * m2[0] + py * m2[1] + pz * m2[2];
+          if (sl < 0 || sl > w.len_l || sm < 0 || sm > w.len_m) continue;
+        }
+        // Remove the approaching normal velocity so that the node lands on the plane.
+        const double v_free = s_.vx[i] * N[0] + s_.vy[i] * N[1] + s_.vz[i] * N[2];
+        const double v_old = v_free - dt_avg * (s_.ax[i] * N[0] + s_.ay[i] * N[1] + s_.az[i] * N[2]);
+        const double dv = -d / dt;
+        s_.vx[i] += dv * N[0];
+        s_.vy[i] += dv * N[1];
+        s_.vz[i] += dv * N[2];
+        const double vn = v_free + dv;
+        // Energy the stop removes, on the half-step velocities around it: m dv (v^{n-1/2} +
+        // v^{n+1/2}) / 2 (a node arriving at v0 and stopping gives m v0^2 / 2; one resting on the
+        // wall, 0). Taking only v^{n+1/2} booked a third of an arrival's kinetic energy.
+        absorbed -= 0.5 * s_.mass[i] * dv * (v_old + vn);
+        corrected = corrected || std::fabs(dv) > 1e-12 * (std::fabs(vn) + std::fabs(dv));
       }
-      // Remove the approaching normal velocity so that the node lands on the plane.
-      const double dv = -d / dt;
-      s_.vx[i] += dv * N[0];
-      s_.vy[i] += dv * N[1];
-      s_.vz[i] += dv * N[2];
-      const double vn = s_.vx[i] * N[0] + s_.vy[i] * N[1] + s_.vz[i] * N[2];
-      absorbed -= s_.mass[i] * dv / dt_avg * vn * dt;
     }
+    return corrected;
+  };
+  // A node against two walls at once (a leaflet pressed into the corner of the two symmetry planes)
+  // is pushed back into the first by the second's correction: sweep again until no wall is
+  // violated, so that it lands on their intersection. Otherwise the two fight every step, each
+  // booking absorbed energy while nothing moves (the severe-AS valve's energy ratio rose to 2.5
+  // over diastole). With one wall the second sweep finds nothing to do.
+  for (int k = 0; k < kWallSweeps && sweep(); ++k) {
   }
   s_.energy.rigidwall += absorbed;
 }

@@ -440,16 +440,15 @@ std::string deck_header(const DeckOptions& opt, const ValveMesh& mesh) {
   h += "Check:  build/valsalva check decks/valve/" + c.name + ".k\n";
   h += "Short:  build/valsalva run decks/valve/" + c.name + ".k --out out/" + c.name + "_short --tend 0.02\n";
   h += "Writes: d3plot, glstat, valve_metrics.json, goa.csv, goa.svg (GOA over the pressures).\n\n";
-  h += "Expected (thesis) against this model (TODO: fill in from a full run; the curves are\n";
-  h += "synthetic, so the numbers will not match the thesis one to one):\n";
-  h += "  quantity               thesis           this model\n";
-  h += fmt::format("  GOA max                {:<16} TODO\n", num(c.goa_max_cm2, "cm^2"));
-  h += fmt::format("  time of GOA max        {:<16} TODO\n", num(c.t_goa_max_s, "s"));
-  h += fmt::format("  closure time           {:<16} TODO\n", num(c.t_closure_s, "s"));
-  h += fmt::format("  regurgitant area       {:<16} TODO\n", num(c.regurgitant_cm2, "cm^2"));
-  h += fmt::format("  ET                     {:<16} TODO\n", num(c.et_ms, "ms"));
-  h += fmt::format("  RVOT                   {:<16} TODO\n", num(c.rvot_ms, "ms"));
-  h += fmt::format("  RVCT                   {:<16} TODO\n", num(c.rvct_ms, "ms"));
+  h += "The thesis's figures for this case (what this model's run is compared with in docs/valve.md;\n";
+  h += "the curves here are synthetic, so the numbers are not expected to match one to one):\n";
+  h += fmt::format("  GOA max                {}\n", num(c.goa_max_cm2, "cm^2"));
+  h += fmt::format("  time of GOA max        {}\n", num(c.t_goa_max_s, "s"));
+  h += fmt::format("  closure time           {}\n", num(c.t_closure_s, "s"));
+  h += fmt::format("  regurgitant area       {}\n", num(c.regurgitant_cm2, "cm^2"));
+  h += fmt::format("  ET                     {}\n", num(c.et_ms, "ms"));
+  h += fmt::format("  RVOT                   {}\n", num(c.rvot_ms, "ms"));
+  h += fmt::format("  RVCT                   {}\n", num(c.rvct_ms, "ms"));
   h += fmt::format("  (thesis: {})\n", c.figures_source);
   return h;
 }

@@ -27,16 +27,15 @@ $ Check:  build/valsalva check decks/valve/invitro_moderate.k
 $ Short:  build/valsalva run decks/valve/invitro_moderate.k --out out/invitro_moderate_short --tend 0.02
 $ Writes: d3plot, glstat, valve_metrics.json, goa.csv, goa.svg (GOA over the pressures).
 $ 
-$ Expected (thesis) against this model (TODO: fill in from a full run; the curves are
-$ synthetic, so the numbers will not match the thesis one to one):
-$   quantity               thesis           this model
-$   GOA max                1.4 cm^2         TODO
-$   time of GOA max        0.26 s           TODO
-$   closure time           -                TODO
-$   regurgitant area       0.091 cm^2       TODO
-$   ET                     340 ms           TODO
-$   RVOT                   100 ms           TODO
-$   RVCT                   117 ms           TODO
+$ The thesis's figures for this case (what this model's run is compared with in docs/valve.md;
+$ the curves here are synthetic, so the numbers are not expected to match one to one):
+$   GOA max                1.4 cm^2
+$   time of GOA max        0.26 s
+$   closure time           -
+$   regurgitant area       0.091 cm^2
+$   ET                     340 ms
+$   RVOT                   100 ms
+$   RVCT                   117 ms
 $   (thesis: §4.4.2, Table 4.4 (regurgitant orifice 9.1 mm²))
 *KEYWORD
 *TITLE

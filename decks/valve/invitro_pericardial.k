@@ -27,16 +27,15 @@ $ Check:  build/valsalva check decks/valve/invitro_pericardial.k
 $ Short:  build/valsalva run decks/valve/invitro_pericardial.k --out out/invitro_pericardial_short --tend 0.02
 $ Writes: d3plot, glstat, valve_metrics.json, goa.csv, goa.svg (GOA over the pressures).
 $ 
-$ Expected (thesis) against this model (TODO: fill in from a full run; the curves are
-$ synthetic, so the numbers will not match the thesis one to one):
-$   quantity               thesis           this model
-$   GOA max                6.03 cm^2        TODO
-$   time of GOA max        0.167 s          TODO
-$   closure time           0.44 s           TODO
-$   regurgitant area       0 cm^2           TODO
-$   ET                     325 ms           TODO
-$   RVOT                   50 ms            TODO
-$   RVCT                   60 ms            TODO
+$ The thesis's figures for this case (what this model's run is compared with in docs/valve.md;
+$ the curves here are synthetic, so the numbers are not expected to match one to one):
+$   GOA max                6.03 cm^2
+$   time of GOA max        0.167 s
+$   closure time           0.44 s
+$   regurgitant area       0 cm^2
+$   ET                     325 ms
+$   RVOT                   50 ms
+$   RVCT                   60 ms
 $   (thesis: §4.4.1, Tables 4.2-4.3 (GOA 6.03 cm² measured; closure complete))
 *KEYWORD
 *TITLE

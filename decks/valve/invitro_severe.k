@@ -27,16 +27,15 @@ $ Check:  build/valsalva check decks/valve/invitro_severe.k
 $ Short:  build/valsalva run decks/valve/invitro_severe.k --out out/invitro_severe_short --tend 0.02
 $ Writes: d3plot, glstat, valve_metrics.json, goa.csv, goa.svg (GOA over the pressures).
 $ 
-$ Expected (thesis) against this model (TODO: fill in from a full run; the curves are
-$ synthetic, so the numbers will not match the thesis one to one):
-$   quantity               thesis           this model
-$   GOA max                0.936 cm^2       TODO
-$   time of GOA max        0.26 s           TODO
-$   closure time           0.5 s            TODO
-$   regurgitant area       0.23 cm^2        TODO
-$   ET                     355 ms           TODO
-$   RVOT                   125 ms           TODO
-$   RVCT                   135 ms           TODO
+$ The thesis's figures for this case (what this model's run is compared with in docs/valve.md;
+$ the curves here are synthetic, so the numbers are not expected to match one to one):
+$   GOA max                0.936 cm^2
+$   time of GOA max        0.26 s
+$   closure time           0.5 s
+$   regurgitant area       0.23 cm^2
+$   ET                     355 ms
+$   RVOT                   125 ms
+$   RVCT                   135 ms
 $   (thesis: §4.4.3, Table 4.5)
 *KEYWORD
 *TITLE

@@ -27,16 +27,15 @@ $ Check:  build/valsalva check decks/valve/invivo_patient1.k
 $ Short:  build/valsalva run decks/valve/invivo_patient1.k --out out/invivo_patient1_short --tend 0.02
 $ Writes: d3plot, glstat, valve_metrics.json, goa.csv, goa.svg (GOA over the pressures).
 $ 
-$ Expected (thesis) against this model (TODO: fill in from a full run; the curves are
-$ synthetic, so the numbers will not match the thesis one to one):
-$   quantity               thesis           this model
-$   GOA max                0.74 cm^2        TODO
-$   time of GOA max        0.23 s           TODO
-$   closure time           0.55 s           TODO
-$   regurgitant area       0.19 cm^2        TODO
-$   ET                     430 ms           TODO
-$   RVOT                   100 ms           TODO
-$   RVCT                   120 ms           TODO
+$ The thesis's figures for this case (what this model's run is compared with in docs/valve.md;
+$ the curves here are synthetic, so the numbers are not expected to match one to one):
+$   GOA max                0.74 cm^2
+$   time of GOA max        0.23 s
+$   closure time           0.55 s
+$   regurgitant area       0.19 cm^2
+$   ET                     430 ms
+$   RVOT                   100 ms
+$   RVCT                   120 ms
 $   (thesis: §4.5.1, Tables 4.6-4.7 (GOA from ELCo, Cc = 0.67; regurgitant 19 mm²))
 *KEYWORD
 *TITLE

@@ -27,16 +27,15 @@ $ Check:  build/valsalva check decks/valve/invivo_patient2.k
 $ Short:  build/valsalva run decks/valve/invivo_patient2.k --out out/invivo_patient2_short --tend 0.02
 $ Writes: d3plot, glstat, valve_metrics.json, goa.csv, goa.svg (GOA over the pressures).
 $ 
-$ Expected (thesis) against this model (TODO: fill in from a full run; the curves are
-$ synthetic, so the numbers will not match the thesis one to one):
-$   quantity               thesis           this model
-$   GOA max                1.07 cm^2        TODO
-$   time of GOA max        0.25 s           TODO
-$   closure time           0.5 s            TODO
-$   regurgitant area       0.16 cm^2        TODO
-$   ET                     340 ms           TODO
-$   RVOT                   90 ms            TODO
-$   RVCT                   90 ms            TODO
+$ The thesis's figures for this case (what this model's run is compared with in docs/valve.md;
+$ the curves here are synthetic, so the numbers are not expected to match one to one):
+$   GOA max                1.07 cm^2
+$   time of GOA max        0.25 s
+$   closure time           0.5 s
+$   regurgitant area       0.16 cm^2
+$   ET                     340 ms
+$   RVOT                   90 ms
+$   RVCT                   90 ms
 $   (thesis: §4.5.2, Tables 4.6, 4.8)
 *KEYWORD
 *TITLE

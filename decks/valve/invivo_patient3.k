@@ -27,16 +27,15 @@ $ Check:  build/valsalva check decks/valve/invivo_patient3.k
 $ Short:  build/valsalva run decks/valve/invivo_patient3.k --out out/invivo_patient3_short --tend 0.02
 $ Writes: d3plot, glstat, valve_metrics.json, goa.csv, goa.svg (GOA over the pressures).
 $ 
-$ Expected (thesis) against this model (TODO: fill in from a full run; the curves are
-$ synthetic, so the numbers will not match the thesis one to one):
-$   quantity               thesis           this model
-$   GOA max                0.61 cm^2        TODO
-$   time of GOA max        0.22 s           TODO
-$   closure time           0.45 s           TODO
-$   regurgitant area       0.33 cm^2        TODO
-$   ET                     330 ms           TODO
-$   RVOT                   130 ms           TODO
-$   RVCT                   130 ms           TODO
+$ The thesis's figures for this case (what this model's run is compared with in docs/valve.md;
+$ the curves here are synthetic, so the numbers are not expected to match one to one):
+$   GOA max                0.61 cm^2
+$   time of GOA max        0.22 s
+$   closure time           0.45 s
+$   regurgitant area       0.33 cm^2
+$   ET                     330 ms
+$   RVOT                   130 ms
+$   RVCT                   130 ms
 $   (thesis: §4.5.3, Tables 4.6, 4.9)
 *KEYWORD
 *TITLE

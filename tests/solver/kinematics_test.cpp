@@ -187,3 +187,49 @@ TEST(Kinematics, LoadsOnHeldNodesDoNoWork) {
                 e.external, e.kinetic, e.internal, e.hourglass, e.rigidwall);
   }
 }
+
+// A block pushed into the corner of two rigid walls (planes x = 0 and y = 0.577 x, 60 degrees
+// apart, as the valve's two symmetry planes), its edges parallel to them, comes to rest with one
+// node on their intersection. Once it rests the walls absorb nothing: the rigid-wall energy stays
+// put (to 1e-3 of the work). The total energy equals the external work within 5 %: the walls stop
+// the block's nodes in single steps, and the energy each stop removes is taken from the half-step
+// velocities around it (m dv (v^{n-1/2} + v^{n+1/2}) / 2), which is exact for a node that arrives
+// and stops but only approximate while the block rings against the walls. Before the walls were swept until none was violated, the two corrections fought every
+// step at the corner node and the absorbed energy grew without bound.
+TEST(Kinematics, BlockRestsInTheCornerOfTwoWalls) {
+  st::Grid g{1, 1, 1, 1, 1, 1};
+  std::vector<int> all;
+  for (int k = 0; k <= 1; ++k)
+    for (int j = 0; j <= 1; ++j)
+      for (int i = 0; i <= 1; ++i) all.push_back(g.id(i, j, k));
+  const double c = 0.5, s = std::sqrt(0.75);  // second wall's normal (-c, s, 0): y >= 0.577 x allowed
+  // Unit cube -> parallelogram along the walls, (0.05, 0.1) from the corner.
+  auto shape = [&](int, int, int, double& x, double& y, double&) {
+    const double u = x, v = y;
+    x = 0.05 + s * u;
+    y = 0.1 + c * u + v;
+  };
+  const double f = 0.01;  // N per node along the wedge's bisector (c, s), toward the corner
+  // TSSFAC 0.5: a single free skewed ELFORM 2 hex is unstable at 0.9 (see README, stability).
+  const std::string deck =
+      st::header(5e-3, 0.5) + "*DAMPING_GLOBAL\n         0    2000.0\n" + st::elastic(1, 7.85e-9, 210000.0, 0.3) +
+      "*SECTION_SOLID\n         1         2\n*PART\nblock\n         1         1         1\n" + st::hex_mesh(g, 1, shape) +
+      st::node_set(1, all) + fmt::format("*LOAD_NODE_SET\n         1         1         1{:10.6f}\n", -f * c) +
+      fmt::format("*LOAD_NODE_SET\n         1         2         1{:10.6f}\n", -f * s) + st::curve(1, {{0, 1}, {1, 1}}) +
+      "*RIGIDWALL_PLANAR\n         0\n       0.0       0.0       0.0       1.0       0.0       0.0\n" +
+      fmt::format("*RIGIDWALL_PLANAR\n         0\n       0.0       0.0       0.0{:10.6f}{:10.6f}       0.0\n", -c, s) +
+      "*END\n";
+  st::Run r(deck);
+  r.until(3.5e-3);
+  const double wall_mid = r.s().energy.rigidwall;
+  r.until(5e-3);
+  const auto& e = r.s().energy;
+  const auto corner = r.node(g.id(0, 0, 0));
+  EXPECT_NEAR(r.s().x[corner], 0.0, 1e-9) << "the corner node is on the first wall";
+  EXPECT_NEAR(-c * r.s().x[corner] + s * r.s().y[corner], 0.0, 1e-9) << "and on the second";
+  EXPECT_NEAR(e.rigidwall, wall_mid, 1e-3 * e.external) << "walls absorb nothing once the block rests";
+  EXPECT_NEAR(e.total(), e.external, 0.05 * e.external)
+      << "kinetic " << e.kinetic << " internal " << e.internal << " damping " << e.damping << " wall " << e.rigidwall;
+  std::printf("block in a corner: external %.4g, internal %.4g, damping %.4g, wall %.4g (at 3.5 ms %.4g)\n",
+              e.external, e.internal, e.damping, e.rigidwall, wall_mid);
+}
