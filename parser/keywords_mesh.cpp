@@ -95,7 +95,7 @@ void register_mesh_keywords(KeywordRegistry& reg) {
                           [](const Record& r) { return value_of(r, "IRCS") == 1; }, "IRCS = 1")},
            .repeat = true,
            .id_field = 1,
-           .summary = "part with rigid-body inertia (inertia cards read, not used yet)"});
+           .summary = "part with rigid-body inertia (inertia cards read, not used yet: run refuses rigid ones)"});
   reg.add({.name = "*PART_CONTACT",
            .category = Category::Part,
            .cards = {card({A("HEADING", 70)}), part_card(),

@@ -14,6 +14,7 @@
 #include "materials/material.hpp"
 #include "parser/deck.hpp"
 #include "solver/contact.hpp"
+#include "solver/rigid_body.hpp"
 
 namespace valsalva::solver {
 
@@ -122,7 +123,25 @@ struct PrescribedMotion {
   double scale = 1, birth = 0, death = 1e28;
   std::array<double, 3> direction{0, 0, 0};
   std::vector<std::array<double, 3>> start;  ///< reference positions (displacement motion)
+  int body = -1;     ///< *BOUNDARY_PRESCRIBED_MOTION_RIGID: index into Model::rigid_bodies (nodes empty)
   deck::SourceLoc loc;
+
+  /// Translations: the velocity along the motion's direction after the velocity update of the step
+  /// from t to t + dt. `vcur` is the freely updated velocity, `a_free` the acceleration that gave it,
+  /// `xcur` and `x_start` the current and reference coordinates (displacement: land on the curve).
+  double velocity(double t, double dt, double dt_avg, double vcur, double a_free, double xcur,
+                  double x_start) const {
+    if (vad == 0) return scale * curve->eval(t + 0.5 * dt - birth);
+    if (vad == 1) return vcur + dt_avg * (scale * curve->eval(t - birth)) - dt_avg * a_free;
+    return (x_start + scale * curve->eval(t + dt - birth) - xcur) / dt;
+  }
+  /// Rotations: the angular velocity; acceleration adds to `wbase`, displacement is an angle increment.
+  double angular_velocity(double t, double dt, double dt_avg, double wbase) const {
+    if (vad == 0) return scale * curve->eval(t + 0.5 * dt - birth);
+    if (vad == 1) return wbase + dt_avg * scale * curve->eval(t - birth);
+    return scale * (curve->eval(t + dt - birth) - curve->eval(t - birth)) / dt;
+  }
+  bool active(double t, double dt) const { return !(t + 0.5 * dt < birth || t + 0.5 * dt > death); }
 };
 
 struct RigidWall {
@@ -200,7 +219,11 @@ struct Model {
   std::vector<NodalLoad> nodal_loads;
   std::vector<BodyLoad> body_loads;
   std::vector<PrescribedMotion> motions;
+  std::vector<PrescribedMotion> rigid_motions;  ///< *BOUNDARY_PRESCRIBED_MOTION_RIGID (body >= 0)
   std::vector<RigidWall> walls;
+  /// Rigid bodies (solver/rigid_body.hpp) and, per node, the body it belongs to (-1: none).
+  std::vector<RigidBody> rigid_bodies;
+  std::vector<std::int32_t> rigid_of;
   std::vector<std::array<double, 6>> initial_velocity;  ///< per node (vx vy vz wx wy wz); empty if none
   Damping damping;
   Controls controls;

@@ -98,6 +98,7 @@ class Builder {
     if (m_->solids.empty() && m_->shells.empty()) fail({}, "the deck has no solid or shell elements to solve");
     gather_lists();
     check_masses();
+    rigid_bodies();
     constraints();
     motions();
     loads();
@@ -261,8 +262,9 @@ class Builder {
         mi = static_cast<int>(m_->materials.size() - 1);
         mat_of[key] = mi;
       }
-      if (m_->materials[mi]->rigid())
-        fail(p->loc, fmt::format("*PART {}: rigid parts (*MAT_RIGID) are read but not solved yet", pid));
+      if (m_->materials[mi]->rigid() && p->spec->name != "*PART")
+        fail(p->loc, fmt::format("{} {}: the mass properties of its cards are not used yet; a rigid part takes its "
+                                 "mass and inertia from its elements (give it as *PART)", p->spec->name, pid));
       Part part;
       part.id = pid;
       part.title = p->text("HEADING");
@@ -697,16 +699,77 @@ class Builder {
         nodes.push_back(node(r->integer("NID"), r->loc, r->keyword));
       else
         nodes = node_set(r->integer("NSID"), *r, "NSID");
-      for (auto n : nodes) m_->fixed[n] |= bits;
+      for (auto n : nodes) {
+        if (bits) refuse_rigid_node(n, *r, "constrain the body with CMO, CON1 and CON2 of its *MAT_RIGID");
+        m_->fixed[n] |= bits;
+      }
     }
+  }
+
+  // ----- rigid bodies --------------------------------------------------------------------------
+  void rigid_bodies() {
+    try {
+      build_rigid_bodies(*m_);
+    } catch (const ModelError& e) {
+      fail({}, e.what());
+    }
+    for (RigidBody& b : m_->rigid_bodies) {
+      const Part& part = m_->parts[b.part];
+      const Record& mr = *d_.material(d_.part(part.id)->integer("MID"));
+      const double cmo = mr.num("CMO"), con1 = mr.num("CON1"), con2 = mr.num("CON2");
+      auto code = [&](const char* field, double v) {
+        const std::uint8_t bits = v == std::floor(v) ? rigid_constraint_bits(static_cast<int>(v)) : 0xff;
+        if (bits == 0xff)
+          fail(mr.loc, fmt::format("*MAT_RIGID {} field {} = {}: expected a constraint code 0-7 (0 free, 1 x, 2 y, "
+                                   "3 z, 4 x+y, 5 y+z, 6 z+x, 7 all)", mr.id(), field, v));
+        return bits;
+      };
+      if (cmo == 1) {
+        b.fix_translation = code("CON1", con1);
+        b.fix_rotation = code("CON2", con2);
+      } else if (cmo == -1) {
+        // SPC-style: CON1 a coordinate system (only 0, the global one), CON2 the flags xyz/rx ry rz as
+        // six digits (100000 = x translation ... 000001 = rotation about z).
+        if (con1 != 0)
+          fail(mr.loc, fmt::format("*MAT_RIGID {} field CON1 = {}: with CMO = -1 CON1 is a local coordinate "
+                                   "system, which is not supported; expected 0 (global axes) or CMO = 1",
+                                   mr.id(), con1));
+        long long v = std::llround(con2);
+        if (v < 0 || v > 111111 || static_cast<double>(v) != con2)
+          fail(mr.loc, fmt::format("*MAT_RIGID {} field CON2 = {}: with CMO = -1 expected six 0/1 digits "
+                                   "(x y z rx ry rz, e.g. 100001)", mr.id(), con2));
+        for (int k = 0; k < 6; ++k, v /= 10) {
+          const long long d = v % 10;
+          if (d > 1)
+            fail(mr.loc, fmt::format("*MAT_RIGID {} field CON2 = {}: with CMO = -1 expected six 0/1 digits "
+                                     "(x y z rx ry rz, e.g. 100001)", mr.id(), con2));
+          if (d && k < 3) b.fix_rotation |= static_cast<std::uint8_t>(1u << (2 - k));
+          if (d && k >= 3) b.fix_translation |= static_cast<std::uint8_t>(1u << (5 - k));
+        }
+      } else if (cmo != 0) {
+        fail(mr.loc, fmt::format("*MAT_RIGID {} field CMO = {}: expected 0 (free), 1 (CON1/CON2 codes in global "
+                                 "axes) or -1 (SPC-style flags); constraints about a point (|CMO| = 2) are not "
+                                 "supported", mr.id(), cmo));
+      }
+      for (std::int32_t n : b.nodes)
+        if (m_->fixed[n])
+          fail(d_.nodes.loc[n], fmt::format("*NODE {}: TC/RC constraints on a node of rigid part {}; constrain the "
+                                            "body with CMO, CON1 and CON2 of its *MAT_RIGID", m_->node_ids[n],
+                                            part.id));
+    }
+  }
+
+  /// Nodes of rigid bodies move with their body: a nodal constraint or motion on one is refused.
+  void refuse_rigid_node(std::int32_t n, const Record& r, const char* instead) const {
+    if (m_->rigid_of.empty() || m_->rigid_of[n] < 0) return;
+    fail(r.loc, fmt::format("{}: node {} belongs to rigid part {}; {}", r.keyword, m_->node_ids[n],
+                            m_->parts[m_->rigid_bodies[m_->rigid_of[n]].part].id, instead));
   }
 
   void motions() {
     for (const Record* r : d_.of(Category::Boundary)) {
       const std::string& k = r->spec->name;
       if (k.rfind("*BOUNDARY_PRESCRIBED_MOTION", 0) != 0) continue;
-      if (k == "*BOUNDARY_PRESCRIBED_MOTION_RIGID")
-        fail(r->loc, "*BOUNDARY_PRESCRIBED_MOTION_RIGID: rigid bodies are not solved yet");
       PrescribedMotion pm;
       pm.loc = r->loc;
       pm.dof = static_cast<int>(r->integer("DOF"));
@@ -734,11 +797,16 @@ class Builder {
       } else if (vid < 0) {
         fail(r->loc, fmt::format("{} field VID < 0 (local coordinate system) is not supported yet", r->keyword));
       }
+      if (k == "*BOUNDARY_PRESCRIBED_MOTION_RIGID") {
+        rigid_motion(*r, std::move(pm));
+        continue;
+      }
       if (k == "*BOUNDARY_PRESCRIBED_MOTION_NODE")
         pm.nodes.push_back(node(r->integer("NID"), r->loc, r->keyword));
       else
         pm.nodes = node_set(r->integer("NSID"), *r, "NSID");
       for (auto n : pm.nodes) {
+        refuse_rigid_node(n, *r, "prescribe the motion of the body with *BOUNDARY_PRESCRIBED_MOTION_RIGID");
         pm.start.push_back({m_->x0[n], m_->y0[n], m_->z0[n]});
         if (pm.dof >= 5 && !m_->rotational[n])
           fail(r->loc, fmt::format("{}: node {} has no rotational degrees of freedom (DOF {} needs a shell node)",
@@ -746,6 +814,32 @@ class Builder {
       }
       m_->motions.push_back(std::move(pm));
     }
+  }
+
+  /// *BOUNDARY_PRESCRIBED_MOTION_RIGID: the motion of a rigid body's centre of mass (DOF 1-4) or its
+  /// rotation about a global axis (DOF 5-7).
+  void rigid_motion(const Record& r, PrescribedMotion pm) {
+    const Id pid = r.integer("PID");
+    const auto pit = part_index_.find(pid);
+    if (pit == part_index_.end())
+      fail(r.loc, fmt::format("{} field PID: part {} has no solid or shell elements", r.keyword, pid));
+    int body = -1;
+    for (std::size_t b = 0; b < m_->rigid_bodies.size(); ++b)
+      if (m_->rigid_bodies[b].part == pit->second) body = static_cast<int>(b);
+    if (body < 0)
+      fail(r.loc, fmt::format("{} field PID: part {} is not rigid (its material is {}); expected a *MAT_RIGID part "
+                              "(prescribe deformable parts with *BOUNDARY_PRESCRIBED_MOTION_SET)", r.keyword, pid,
+                              m_->materials[m_->parts[pit->second].material]->keyword()));
+    RigidBody& b = m_->rigid_bodies[body];
+    const bool clash = pm.dof >= 5   ? (b.fix_rotation >> (pm.dof - 5)) & 1u
+                       : pm.dof == 4 ? b.fix_translation != 0
+                                     : (b.fix_translation >> (pm.dof - 1)) & 1u;
+    if (clash)
+      fail(r.loc, fmt::format("{} field DOF = {}: part {} is already constrained there by CON1/CON2 of its "
+                              "*MAT_RIGID", r.keyword, pm.dof, pid));
+    pm.body = body;
+    b.motions.push_back(static_cast<int>(m_->rigid_motions.size()));
+    m_->rigid_motions.push_back(std::move(pm));
   }
 
   // ----- loads ---------------------------------------------------------------------------------
@@ -897,13 +991,21 @@ class Builder {
       std::set<std::int32_t> exempt;
       if (r->integer("NSIDEX") != 0)
         for (auto n : node_set(r->integer("NSIDEX"), *r, "NSIDEX")) exempt.insert(n);
+      // Nodes of rigid bodies are not tracked by rigid walls (LS-DYNA's default, RWPNAL = 0).
       if (r->integer("NSID") == 0) {
         for (std::size_t n = 0; n < m_->node_count(); ++n)
-          if (!exempt.count(static_cast<std::int32_t>(n)) && m_->corner_start[n + 1] > m_->corner_start[n])
+          if (!exempt.count(static_cast<std::int32_t>(n)) && m_->corner_start[n + 1] > m_->corner_start[n] &&
+              m_->rigid_of[n] < 0)
             w.nodes.push_back(static_cast<std::int32_t>(n));
       } else {
-        for (auto n : node_set(r->integer("NSID"), *r, "NSID"))
-          if (!exempt.count(n)) w.nodes.push_back(n);
+        std::size_t skipped = 0;
+        for (auto n : node_set(r->integer("NSID"), *r, "NSID")) {
+          if (m_->rigid_of[n] >= 0) ++skipped;
+          else if (!exempt.count(n)) w.nodes.push_back(n);
+        }
+        if (skipped)
+          warn(fmt::format("{}: {} nodes of rigid bodies in NSID are not tracked by the wall (RWPNAL = 0)",
+                           where(*r), skipped));
       }
       w.point = {r->num("XT"), r->num("YT"), r->num("ZT")};
       double nv[3] = {r->num("XH") - r->num("XT"), r->num("YH") - r->num("YT"), r->num("ZH") - r->num("ZT")};
@@ -936,6 +1038,8 @@ class Builder {
       bool any = false;
       for (int i = 0; i < 6; ++i) any = any || g->num(f[i]) != 0;
       for (int i = 0; i < 6; ++i) d.scale[i] = any ? g->num(f[i]) : 1.0;
+      if (d.any() && !m_->rigid_bodies.empty())
+        fail(g->loc, "*DAMPING_GLOBAL: damping of rigid bodies is not implemented and this deck has rigid parts");
     }
     for (const Record* r : d_.of(Category::Damping)) {
       const std::string& k = r->spec->name;
@@ -953,6 +1057,8 @@ class Builder {
       for (Id pid : pids) {
         auto it = part_index_.find(pid);
         if (it == part_index_.end()) continue;  // a part without elements has no nodes to damp
+        if (m_->materials[m_->parts[it->second].material]->rigid())
+          fail(r->loc, fmt::format("{}: part {} is rigid; damping of rigid bodies is not implemented", k, pid));
         d.parts.push_back({it->second, curve(r->integer("LCID"), *r, "LCID"), r->num("SF"), dir});
       }
     }

@@ -275,6 +275,8 @@ struct RunOutputs::Impl {
       mparts[p].momentum = ps.momentum[p];
       mparts[p].mass = ps.mass[p];
     }
+    for (std::size_t b = 0; b < m.rigid_bodies.size(); ++b)
+      mparts[m.rigid_bodies[b].part].rigid_body_velocity = s.state().rigid[b].v;
     matsum.write(s.state().time, mparts);
   }
 

@@ -110,6 +110,12 @@ RunResult run_deck(const deck::Deck& deck, const RunOptions& opt) {
     log.line(fmt::format("  part {}: {} Belytschko-Lin-Tsai shells, NIP {}, {}", m.parts[b.part].id, b.count, b.nip,
                          b.material->keyword()));
 
+  for (const auto& b : m.rigid_bodies)
+    log.line(fmt::format("  rigid body part {}: {} nodes, mass {:.6g}, centre of mass ({:.6g}, {:.6g}, {:.6g}), "
+                         "Ixx Iyy Izz ({:.6g}, {:.6g}, {:.6g}), fixed translations {:03b}, rotations {:03b} (zyx), "
+                         "{} prescribed motions",
+                         m.parts[b.part].id, b.nodes.size(), b.mass, b.cm0[0], b.cm0[1], b.cm0[2], b.inertia0[0],
+                         b.inertia0[4], b.inertia0[8], b.fix_translation, b.fix_rotation, b.motions.size()));
   if (!solver.initialize()) {
     res.status = 3;
     res.message = "error: " + solver.failure().message;

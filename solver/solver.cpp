@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "solver/kernels.hpp"
+#include "solver/rigid_body.hpp"
 
 namespace valsalva::solver {
 
@@ -54,17 +55,23 @@ Solver::Solver(const Model& model, int threads) : m_(model), threads_(threads) {
   s_.corner_f.assign(m_.solid_corner_slots, 0.0);
   s_.shell_f.assign(m_.shell_corner_slots, 0.0);
   s_.shell_m.assign(m_.shell_corner_slots, 0.0);
+  // Rigid elements produce no forces: their batches are never run (their corner forces stay 0).
   s_.solids.resize(m_.solids.size());
   for (std::size_t b = 0; b < m_.solids.size(); ++b) {
     init_solid_state(m_.solids[b], s_.solids[b]);
+    if (m_.solids[b].material->rigid()) continue;
+    deformable_elements_ += static_cast<double>(m_.solids[b].count);
     for (std::size_t q = 0; q < m_.solids[b].batches; ++q) work_.push_back({static_cast<int>(b), q});
   }
   s_.shells.resize(m_.shells.size());
   for (std::size_t b = 0; b < m_.shells.size(); ++b) {
     init_shell_state(m_.shells[b], s_.shells[b]);
+    if (m_.shells[b].material->rigid()) continue;
+    deformable_elements_ += static_cast<double>(m_.shells[b].count);
     for (std::size_t q = 0; q < m_.shells[b].batches; ++q)
       work_.push_back({static_cast<int>(m_.solids.size() + b), q});
   }
+  rigid_step_ = rigid_element_step();
   slots_.resize(work_.size());
   partial_.assign(((n + kChunk - 1) / kChunk) * 2, 0.0);
   // Part damping: each node takes the damping of (the last) part it belongs to.
@@ -81,6 +88,41 @@ Solver::Solver(const Model& model, int threads) : m_(model), threads_(threads) {
         for (std::size_t q = 0; q < b.count; ++q)
           for (int c = 0; c < 4; ++c) node_damping_part_[b.conn[((q / L) * 4 + c) * L + q % L]] = static_cast<int>(k);
   }
+}
+
+StepControl Solver::rigid_element_step() {
+  // A model of rigid parts only still needs a step: the stable step of its elements as if they were
+  // elastic with the E and PR of *MAT_RIGID (reference configuration, at rest). Elements of rigid
+  // parts never limit the step of a model with deformable elements.
+  StepControl ctl;
+  ctl.dt = 1e300;
+  NodeView nv{s_.x.data(),  s_.y.data(),  s_.z.data(),  s_.vx.data(), s_.vy.data(), s_.vz.data(),
+              s_.wx.data(), s_.wy.data(), s_.wz.data(), m_.x0.data(), m_.y0.data(), m_.z0.data()};
+  StepInfo si;
+  si.tssfac = m_.controls.tssfac;
+  const std::size_t ns = m_.solids.size();
+  for (std::size_t blk = 0; blk < ns + m_.shells.size(); ++blk) {
+    const bool shell = blk >= ns;
+    const int bi = static_cast<int>(shell ? blk - ns : blk);
+    if (!(shell ? m_.shells[bi].material : m_.solids[bi].material)->rigid()) continue;
+    const std::size_t batches = shell ? m_.shells[bi].batches : m_.solids[bi].batches;
+    for (std::size_t b = 0; b < batches; ++b) {
+      const BatchResult r =
+          shell ? shell_batch(m_.shells[bi], s_.shells[bi], b, nv, s_.shell_f.data(), s_.shell_m.data(), si)
+                : solid_batch(m_.solids[bi], s_.solids[bi], b, nv, s_.corner_f.data(), si);
+      if (r.dt < ctl.dt)
+        ctl = {r.dt, bi, shell, static_cast<std::uint32_t>(b * L + static_cast<std::size_t>(r.dt_lane))};
+    }
+  }
+  // Whatever the kernels wrote for the rigid elements is discarded: they never contribute forces.
+  std::fill(s_.corner_f.begin(), s_.corner_f.end(), 0.0);
+  std::fill(s_.shell_f.begin(), s_.shell_f.end(), 0.0);
+  std::fill(s_.shell_m.begin(), s_.shell_m.end(), 0.0);
+  for (std::size_t b = 0; b < ns; ++b)
+    if (m_.solids[b].material->rigid()) init_solid_state(m_.solids[b], s_.solids[b]);
+  for (std::size_t b = 0; b < m_.shells.size(); ++b)
+    if (m_.shells[b].material->rigid()) init_shell_state(m_.shells[b], s_.shells[b]);
+  return ctl;
 }
 
 double Solver::total_mass() const {
@@ -114,6 +156,7 @@ bool Solver::initialize() {
     if (f & 16) s_.wy[i] = 0;
     if (f & 32) s_.wz[i] = 0;
   }
+  rigid_initialize(m_, s_);
   s_.dt = 0;
   internal_forces();
   if (fail_.kind != StepFailure::Kind::None) return false;
@@ -153,6 +196,7 @@ bool Solver::step() {
   const double dt_avg = s_.cycle == 0 ? 0.5 * dt : 0.5 * (s_.dt_prev + dt);
   const double t_new = s_.time + dt;
   const bool damped = m_.damping.any();
+  const bool rigid = !m_.rigid_bodies.empty();
 
   // 1. Velocities v^{n+1/2} (mass-proportional damping by the central-difference form).
   Partials part(partial_, n, 1);
@@ -161,7 +205,7 @@ bool Solver::step() {
     double* acc = part.of(ch);
     const std::size_t end = std::min(n, (ch + 1) * kChunk);
     for (std::size_t i = ch * kChunk; i < end; ++i) {
-      if (!(s_.mass[i] > 0)) continue;
+      if (!(s_.mass[i] > 0) || (rigid && m_.rigid_of[i] >= 0)) continue;  // rigid bodies: below
       double* v[3] = {&s_.vx[i], &s_.vy[i], &s_.vz[i]};
       const double a[3] = {s_.ax[i], s_.ay[i], s_.az[i]};
       for (int c = 0; c < 3; ++c) {
@@ -198,9 +242,10 @@ bool Solver::step() {
     }
   }
   s_.energy.damping += part.sum(0);
+  if (rigid) rigid_update(m_, s_, dt, dt_avg);
 
   // 2. Prescribed motion, fixed degrees of freedom, rigid walls.
-  apply_motion(t_new, dt, dt_avg);
+  apply_motion(dt, dt_avg);
 #pragma omp parallel for schedule(static) num_threads(threads_)
   for (std::size_t i = 0; i < n; ++i) {
     const std::uint8_t f = m_.fixed[i];
@@ -227,6 +272,7 @@ bool Solver::step() {
     s_.y[i] += dt * s_.vy[i];
     s_.z[i] += dt * s_.vz[i];
   }
+  if (rigid) rigid_positions(m_, s_);
   s_.time = t_new;
   ++s_.cycle;
 
@@ -268,18 +314,15 @@ bool Solver::step() {
   return true;
 }
 
-void Solver::apply_motion(double t_new, double dt, double dt_avg) {
+void Solver::apply_motion(double dt, double dt_avg) {
   double work = 0;
   for (const PrescribedMotion& pm : m_.motions) {
-    const double tm = s_.time + 0.5 * dt;  // mid-step, for velocities
-    if (tm < pm.birth || tm > pm.death) continue;
+    if (!pm.active(s_.time, dt)) continue;
     for (std::size_t j = 0; j < pm.nodes.size(); ++j) {
       const std::int32_t i = pm.nodes[j];
       if (pm.dof >= 5) {
         double* w = pm.dof == 5 ? &s_.wx[i] : pm.dof == 6 ? &s_.wy[i] : &s_.wz[i];
-        if (pm.vad == 0) *w = pm.scale * pm.curve->eval(tm - pm.birth);
-        else if (pm.vad == 1) *w += dt_avg * pm.scale * pm.curve->eval(s_.time - pm.birth);
-        else *w = pm.scale * (pm.curve->eval(t_new - pm.birth) - pm.curve->eval(s_.time - pm.birth)) / dt;
+        *w = pm.angular_velocity(s_.time, dt, dt_avg, *w);
         continue;
       }
       double e[3] = {0, 0, 0};
@@ -289,20 +332,12 @@ void Solver::apply_motion(double t_new, double dt, double dt_avg) {
         e[pm.dof - 1] = 1;
       double* v[3] = {&s_.vx[i], &s_.vy[i], &s_.vz[i]};
       const double vcur = e[0] * *v[0] + e[1] * *v[1] + e[2] * *v[2];
-      double vnew;
-      if (pm.vad == 0) {
-        vnew = pm.scale * pm.curve->eval(tm - pm.birth);
-      } else if (pm.vad == 1) {
-        // Acceleration: the free velocity is replaced by the integrated prescribed one.
-        vnew = vcur + dt_avg * (pm.scale * pm.curve->eval(s_.time - pm.birth)) -
-               dt_avg * (e[0] * s_.ax[i] + e[1] * s_.ay[i] + e[2] * s_.az[i]);
-      } else {
-        // Displacement: land exactly on the curve (no drift).
-        const double target = e[0] * pm.start[j][0] + e[1] * pm.start[j][1] + e[2] * pm.start[j][2] +
-                              pm.scale * pm.curve->eval(t_new - pm.birth);
-        const double xcur = e[0] * s_.x[i] + e[1] * s_.y[i] + e[2] * s_.z[i];
-        vnew = (target - xcur) / dt;
-      }
+      // Acceleration: the free velocity is replaced by the integrated prescribed one; displacement
+      // lands exactly on the curve (no drift).
+      const double vnew =
+          pm.velocity(s_.time, dt, dt_avg, vcur, e[0] * s_.ax[i] + e[1] * s_.ay[i] + e[2] * s_.az[i],
+                      e[0] * s_.x[i] + e[1] * s_.y[i] + e[2] * s_.z[i],
+                      e[0] * pm.start[j][0] + e[1] * pm.start[j][1] + e[2] * pm.start[j][2]);
       for (int c = 0; c < 3; ++c) *v[c] += (vnew - vcur) * e[c];
       // The constraint force that produced the change does work (external).
       work += s_.mass[i] * (vnew - vcur) / dt_avg * vnew * dt;
@@ -414,8 +449,9 @@ void Solver::internal_forces() {
       ctl = {sl.dt, bi, shell, static_cast<std::uint32_t>(b * L + static_cast<std::size_t>(sl.lane))};
     }
   }
+  if (work_.empty()) ctl = rigid_step_;  // rigid parts only
   s_.control = ctl;
-  element_cycles_ += static_cast<double>(m_.solid_count() + m_.shell_count());
+  element_cycles_ += deformable_elements_;
   if (mass_changed) update_masses();
   // Gather corner forces by node, in the fixed corner order.
   const std::size_t n = m_.node_count();
@@ -453,14 +489,19 @@ void Solver::internal_forces() {
 void Solver::update_masses() {
   s_.mass = m_.mass;
   double added = 0;
+  // Mass scaling adds nothing to rigid bodies: their mass properties are those of the model.
+  auto add_mass = [&](std::int32_t node, double dm, double& total) {
+    if (!m_.rigid_bodies.empty() && m_.rigid_of[node] >= 0) return;
+    s_.mass[node] += dm;
+    total += dm;
+  };
   for (std::size_t b = 0; b < m_.solids.size(); ++b) {
     const SolidBlock& blk = m_.solids[b];
     const int npe = blk.nodes_per_element();
     for (std::size_t q = 0; q < blk.count; ++q) {
       const double am = s_.solids[b].added_mass[q];
       if (am == 0) continue;
-      added += am;
-      for (int k = 0; k < npe; ++k) s_.mass[blk.conn[((q / L) * npe + k) * L + q % L]] += am / npe;
+      for (int k = 0; k < npe; ++k) add_mass(blk.conn[((q / L) * npe + k) * L + q % L], am / npe, added);
     }
   }
   for (std::size_t b = 0; b < m_.shells.size(); ++b) {
@@ -468,8 +509,7 @@ void Solver::update_masses() {
     for (std::size_t q = 0; q < blk.count; ++q) {
       const double am = s_.shells[b].added_mass[q];
       if (am == 0) continue;
-      added += am;
-      for (int k = 0; k < 4; ++k) s_.mass[blk.conn[((q / L) * 4 + k) * L + q % L]] += am / 4;
+      for (int k = 0; k < 4; ++k) add_mass(blk.conn[((q / L) * 4 + k) * L + q % L], am / 4, added);
     }
   }
   // Rotational inertia grows with the mass (same ratio), so rotations stay out of the step.

@@ -48,11 +48,12 @@ class Solver {
   void internal_forces();
   void external_forces(double t);
   void accelerations();
-  void apply_motion(double t_new, double dt, double dt_avg);
+  void apply_motion(double dt, double dt_avg);
   void apply_walls(double t_new);
   void update_masses();
   void kinetic_energy();
   double next_step() const;
+  StepControl rigid_element_step();
   double damping_at(double t, int part_dof, int node) const;
 
   const Model& m_;
@@ -74,6 +75,8 @@ class Solver {
   std::vector<double> partial_;  // per-chunk partial sums (allocated once, reused every step)
   std::vector<std::pair<int, std::size_t>> work_;  // (block, batch); blocks >= solids are shells
   double wall_work_ = 0;
+  double deformable_elements_ = 0;  // elements the kernels run each cycle (rigid ones are not)
+  StepControl rigid_step_;          // the step of a model of rigid parts only
 };
 
 }  // namespace valsalva::solver

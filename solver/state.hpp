@@ -72,6 +72,7 @@ struct State {
 
   std::vector<SolidBlockState> solids;
   std::vector<ShellBlockState> shells;
+  std::vector<RigidBodyState> rigid;  ///< per Model::rigid_bodies
 
   Energies energy;
   double added_mass = 0;

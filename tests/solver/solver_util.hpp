@@ -31,30 +31,38 @@ inline std::string node_line(int id, double x, double y, double z) {
   return fmt::format("{:8d}{:16.9g}{:16.9g}{:16.9g}\n", id, x, y, z);
 }
 
-/// *NODE and *ELEMENT_SOLID of a block of hexes (part `pid`). `move` can distort node positions.
-inline std::string hex_mesh(const Grid& g, int pid = 1,
-                            std::function<void(int, int, int, double&, double&, double&)> move = {}) {
+/// *NODE and *ELEMENT_SOLID of a block of hexes, the part of each element from `pid_of(i, j, k)`;
+/// `move` can distort node positions; node ids are offset by `nid0`, element ids start at `eid0`.
+inline std::string hex_mesh_parts(const Grid& g, const std::function<int(int, int, int)>& pid_of,
+                                  std::function<void(int, int, int, double&, double&, double&)> move = {},
+                                  int nid0 = 0, int eid0 = 1) {
   std::string s = "*NODE\n";
   for (int k = 0; k <= g.nz; ++k)
     for (int j = 0; j <= g.ny; ++j)
       for (int i = 0; i <= g.nx; ++i) {
         double x = g.lx * i / g.nx, y = g.ly * j / g.ny, z = g.lz * k / g.nz;
         if (move) move(i, j, k, x, y, z);
-        s += node_line(g.id(i, j, k), x, y, z);
+        s += node_line(nid0 + g.id(i, j, k), x, y, z);
       }
   s += "*ELEMENT_SOLID\n";
-  int e = 1;
+  int e = eid0;
   for (int k = 0; k < g.nz; ++k)
     for (int j = 0; j < g.ny; ++j)
       for (int i = 0; i < g.nx; ++i) {
         const int n[8] = {g.id(i, j, k),         g.id(i + 1, j, k),         g.id(i + 1, j + 1, k),
                           g.id(i, j + 1, k),     g.id(i, j, k + 1),         g.id(i + 1, j, k + 1),
                           g.id(i + 1, j + 1, k + 1), g.id(i, j + 1, k + 1)};
-        s += fmt::format("{:8d}{:8d}", e++, pid);
-        for (int q : n) s += fmt::format("{:8d}", q);
+        s += fmt::format("{:8d}{:8d}", e++, pid_of(i, j, k));
+        for (int q : n) s += fmt::format("{:8d}", nid0 + q);
         s += "\n";
       }
   return s;
+}
+
+/// *NODE and *ELEMENT_SOLID of a block of hexes (part `pid`). `move` can distort node positions.
+inline std::string hex_mesh(const Grid& g, int pid = 1,
+                            std::function<void(int, int, int, double&, double&, double&)> move = {}) {
+  return hex_mesh_parts(g, [pid](int, int, int) { return pid; }, std::move(move));
 }
 
 /// *NODE and *ELEMENT_SHELL of an nx x ny plate in the x-y plane (nz unused).
