@@ -339,8 +339,12 @@ void Solver::apply_motion(double dt, double dt_avg) {
                       e[0] * s_.x[i] + e[1] * s_.y[i] + e[2] * s_.z[i],
                       e[0] * pm.start[j][0] + e[1] * pm.start[j][1] + e[2] * pm.start[j][2]);
       for (int c = 0; c < 3; ++c) *v[c] += (vnew - vcur) * e[c];
-      // The constraint force that produced the change does work (external).
-      work += s_.mass[i] * (vnew - vcur) / dt_avg * vnew * dt;
+      // The constraint force that produced the change does work (external): the kinetic energy of
+      // the jump on the half-step velocities around it, m dv (v^{n-1/2} + v^{n+1/2}) / 2, as for
+      // rigid walls. Equal to m dv v dt / dt_avg for a steady prescribed velocity; exact (m v^2 / 2)
+      // for a motion that starts at v on the first step, which m dv v dt / dt_avg booked 4 times.
+      const double vold = vcur - dt_avg * (e[0] * s_.ax[i] + e[1] * s_.ay[i] + e[2] * s_.az[i]);
+      work += 0.5 * s_.mass[i] * (vnew - vcur) * (vold + vnew);
     }
   }
   s_.energy.external += work;

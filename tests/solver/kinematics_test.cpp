@@ -233,3 +233,26 @@ TEST(Kinematics, BlockRestsInTheCornerOfTwoWalls) {
   std::printf("block in a corner: external %.4g, internal %.4g, damping %.4g, wall %.4g (at 3.5 ms %.4g)\n",
               e.external, e.internal, e.damping, e.rigidwall, wall_mid);
 }
+
+// A free block set moving at V by a prescribed velocity from t = 0 (a jump on the first step):
+// the constraint's work is the kinetic energy it gives, M V^2 / 2, to rounding (it was booked
+// four times over), and stays so while the block coasts at V.
+TEST(PrescribedMotion, VelocityJumpBooksItsKineticEnergy) {
+  st::Grid g{2, 1, 1, 2, 1, 1};
+  std::vector<int> all;
+  for (int k = 0; k <= g.nz; ++k)
+    for (int j = 0; j <= g.ny; ++j)
+      for (int i = 0; i <= g.nx; ++i) all.push_back(g.id(i, j, k));
+  const double V = 100;
+  st::Run r(st::header(1e-5, 0.5) + st::elastic(1, 7.85e-9, 210000.0, 0.3) +
+            "*SECTION_SOLID\n         1         2\n*PART\nblock\n         1         1         1\n" + st::hex_mesh(g) +
+            st::node_set(1, all) + fmt::format("*BOUNDARY_PRESCRIBED_MOTION_SET\n         1         1         0         1{:10.4g}\n", V) +
+            st::curve(1, {{0, 1}, {1, 1}}) + "*END\n");
+  r.until(1e-5);
+  double m = 0;
+  for (int id : all) m += r.s().mass[r.node(id)];
+  const double ke = 0.5 * m * V * V;
+  EXPECT_NEAR(r.s().energy.kinetic, ke, 1e-12 * ke);
+  EXPECT_NEAR(r.s().energy.external, ke, 1e-9 * ke);
+  EXPECT_NEAR(r.s().energy.internal, 0, 1e-12 * ke);
+}
