@@ -51,7 +51,7 @@ end
 local results, errors = valsalva.map(jobs, function(job)
   local d = valsalva.deck.load(job.deck)
   local res = study.search_deck(d, {target = job.goa, method = opt.method, start = opt.c1_start, tol = opt.tol,
-                                    cache = cache, tend = opt.tend})
+                                    cache = cache, tend = opt.tend, measure = opt.measure})
   study.write_report(res, opt.out .. "/" .. job.name, {case = job.name, deck = job.deck, thesis_c1_mpa = job.thesis_c1})
   return {c1 = res.c1, goa = res.goa, runs = res.runs, converged = res.converged, error_pct = res.error_pct}
 end, {jobs = opt.jobs, label = "all cases", keep_going = true})

@@ -23,7 +23,7 @@ local opt = valsalva.args(study.with_search_options({
 local d = valsalva.deck.load(opt.deck)
 local res = study.search_deck(d, {
   target = opt.goa, method = opt.method, start = opt.c1_start, step = opt.c1_step, tol = opt.tol,
-  max_runs = opt.max_runs, jobs = opt.jobs, cache = opt.cache or (opt.out .. "/cache"), tend = opt.tend,
+  max_runs = opt.max_runs, jobs = opt.jobs, cache = opt.cache or (opt.out .. "/cache"), tend = opt.tend, measure = opt.measure,
   ncpu = opt.ncpu, param = opt.param, log = not opt.quiet,
 })
 study.write_report(res, opt.out, {deck = opt.deck, deck_hash = d:hash(), case = study.stem(opt.deck)})

@@ -75,7 +75,7 @@ end
 io.stderr:write(string.format("sensitivity of C1 for %s: %d searches, %d at once\n", case_name, #rows, opt.jobs))
 local results, errors = valsalva.map(rows, function(row)
   local res = study.search_deck(deck_of(row), {target = row.goa, method = opt.method, start = opt.c1_start,
-                                               tol = opt.tol, cache = cache, tend = opt.tend})
+                                               tol = opt.tol, cache = cache, tend = opt.tend, measure = opt.measure})
   study.write_report(res, opt.out .. "/" .. row.name, {case = case_name .. " " .. row.label, deck = row.deck})
   return {c1 = res.c1, goa = res.goa, runs = res.runs, converged = res.converged}
 end, {jobs = opt.jobs, label = "sensitivity", keep_going = true})
@@ -87,7 +87,7 @@ if not base then error("the baseline search failed: " .. tostring(errors[1]), 0)
 local density_rows = {}
 for i, row in ipairs(rows) do if row.group == "density" then density_rows[#density_rows + 1] = i end end
 local goa_at_base = valsalva.map(density_rows, function(i)
-  return (study.goa_function(deck_of(rows[i]), {cache = cache, tend = opt.tend})(base.c1))
+  return (study.goa_function(deck_of(rows[i]), {cache = cache, tend = opt.tend, measure = opt.measure})(base.c1))
 end, {jobs = opt.jobs, label = "density at baseline C1", keep_going = true})
 
 -- Thesis §4.5.1 (patient 1): % change of C1 for thickness and GOA; % change of GOA for density.

@@ -128,10 +128,22 @@ double goa_mm2(std::span<const Point3> free_edge, const Sector& sec) {
 }
 
 OpeningTimes opening_times(std::span<const double> t, std::span<const double> g, double f_lo, double f_hi,
-                           double min_open) {
+                           double min_open, double window_s) {
   OpeningTimes r;
   const std::size_t n = std::min(t.size(), g.size());
   if (n == 0) return r;
+  // Plateau: largest mean of the samples within +-window/2 of each sample (two pointers).
+  {
+    std::size_t lo = 0, hi = 0;
+    double sum = 0, best = -1e300;
+    const double half = 0.5 * window_s * (1 + 1e-9);  // samples on the window's edges count
+    for (std::size_t i = 0; i < n; ++i) {
+      while (hi < n && t[hi] <= t[i] + half) sum += g[hi++];
+      while (t[lo] < t[i] - half) sum -= g[lo++];
+      best = std::max(best, sum / static_cast<double>(hi - lo));
+    }
+    r.goa_plateau = best;
+  }
   const std::size_t imax = static_cast<std::size_t>(std::max_element(g.begin(), g.begin() + n) - g.begin());
   r.goa_max = g[imax];
   // Its time: the first sample on the maximum's plateau (rounding makes a flat top's samples
@@ -223,6 +235,7 @@ std::string metrics_json(const ValveMetrics& m) {
   };
   std::string j = "{\n";
   j += fmt::format("  \"goa_max_cm2\": {},\n  \"t_goa_max_s\": {},\n", json_number(o.goa_max), json_number(o.t_max));
+  j += fmt::format("  \"goa_plateau_cm2\": {},\n", json_number(o.goa_plateau));
   j += fmt::format("  \"regurgitant_area_cm2\": {},\n  \"t_regurgitant_s\": {},\n", json_number(o.regurgitant),
                    json_number(o.t_regurgitant));
   j += fmt::format("  \"et_ms\": {},\n  \"rvot_ms\": {},\n  \"rvct_ms\": {},\n", json_number(ms(o.et)),

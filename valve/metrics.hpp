@@ -58,12 +58,17 @@ double goa_mm2(std::span<const Point3> free_edge, const Sector& sector);
 /// Quantities that cannot be determined (never opened, not yet closed) are NaN.
 struct OpeningTimes {
   double goa_max = kNoValue, t_max = kNoValue;
+  /// The largest centred moving average of GOA over `window_s` (default 20 ms): the opening's
+  /// plateau without the leaflet's flutter. An undamped dry leaflet rings on its plateau by about
+  /// +-1 %, and the largest single sample rides on that ringing; searches that invert GOA (C1)
+  /// use this value, which changes smoothly with the parameters.
+  double goa_plateau = kNoValue;
   double t_open = kNoValue, t_full_open = kNoValue, t_close_start = kNoValue, t_closed = kNoValue;
   double regurgitant = kNoValue, t_regurgitant = kNoValue;
   double et = kNoValue, rvot = kNoValue, rvct = kNoValue;
 };
 OpeningTimes opening_times(std::span<const double> t, std::span<const double> goa, double f_lo = 0.05,
-                           double f_hi = 0.90, double min_open = 0);
+                           double f_hi = 0.90, double min_open = 0, double window_s = 0.02);
 
 /// Principal stresses, largest first, of a symmetric tensor given as (xx, yy, zz, xy, yz, zx).
 std::array<double, 3> principal_stresses(const double s[6]);

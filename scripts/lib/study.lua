@@ -29,12 +29,19 @@ function M.density_in_deck_units(kg_m3, deck_rho)
   return kg_m3 * 1e-12, "t/mm³"
 end
 
+--- The valve_metrics.json field each GOA measure reads: the largest sample (the thesis's maximum
+--- GOA) or the largest 20 ms moving average (the plateau without the leaflet's flutter).
+M.goa_measures = {max = "goa_max_cm2", plateau = "goa_plateau_cm2"}
+
 --- The forward model of a deck: goa_of(c1) copies the deck, sets parameter `param` (default C1), runs
---- it (cached by deck text) and returns the maximum GOA from valve_metrics.json, and the run.
---- opts: cache (folder), tend, ncpu, param, on_run(c1, goa, r).
+--- it (cached by deck text) and returns its GOA (opts.measure: "max", default, or "plateau") from
+--- valve_metrics.json, and the run.
+--- opts: cache (folder), tend, ncpu, param, measure, on_run(c1, goa, r).
 function M.goa_function(d, opts)
   opts = opts or {}
   local param = opts.param or "C1"
+  local field = M.goa_measures[opts.measure or "max"]
+  if not field then error("unknown GOA measure '" .. tostring(opts.measure) .. "'; expected max or plateau", 2) end
   return function(c)
     local dd = d:copy()
     dd.parameters[param] = c
@@ -43,11 +50,11 @@ function M.goa_function(d, opts)
       error(string.format("the run at %s = %.6g failed (status %d): %s [%s]", param, c, r.status, r.message, r.dir), 0)
     end
     local m = r:metrics()
-    if type(m.goa_max_cm2) ~= "number" then
-      error(string.format("the run at %s = %.6g reported no goa_max_cm2 [%s]", param, c, r.dir), 0)
+    if type(m[field]) ~= "number" then
+      error(string.format("the run at %s = %.6g reported no %s [%s]", param, c, field, r.dir), 0)
     end
-    if opts.on_run then opts.on_run(c, m.goa_max_cm2, r) end
-    return m.goa_max_cm2, r
+    if opts.on_run then opts.on_run(c, m[field], r) end
+    return m[field], r
   end
 end
 
@@ -114,6 +121,8 @@ function M.with_search_options(spec, o)
     {"--cache", metavar = "DIR", help = "run cache (default: OUT/cache)"},
     {"--jobs", type = "integer", default = o.jobs, help = o.jobs_help},
     {"--tend", type = "number", help = "end time override (s)"},
+    {"--measure", choices = {"max", "plateau"}, default = "max",
+     help = "GOA of a run: largest sample (thesis) or largest 20 ms mean (without flutter)"},
   }
   for _, e in ipairs(common) do spec[#spec + 1] = e end
   return spec

@@ -118,10 +118,8 @@ TEST(ValveMetrics, SectorFrameFollowsAxisAndBisector) {
   EXPECT_NEAR(goa_mm2(moved, sec), goa_mm2(arc(6, 60, 301), Sector{}), 1e-9);
 }
 
-TEST(ValveMetrics, OpeningTimesOfATrapezoid) {
-  // GOA: 0 until 0.1 s, up to 4 cm^2 at 0.15, held to 0.40, down to 0.5 at 0.46, held. Samples at
-  // the corners and every 1 ms: the crossings are exact.
-  std::vector<double> t, g;
+/// GOA: 0 until 0.1 s, up to 4 cm^2 at 0.15, held to 0.40, down to 0.5 at 0.46, held; every 1 ms.
+static void trapezoid(std::vector<double>& t, std::vector<double>& g) {
   for (int i = 0; i <= 857; ++i) {  // i in ms: branch on integers, so the corners are exact
     double v = 0;
     if (i <= 100) v = 0;
@@ -132,6 +130,13 @@ TEST(ValveMetrics, OpeningTimesOfATrapezoid) {
     t.push_back(i * 1e-3);
     g.push_back(v);
   }
+}
+
+TEST(ValveMetrics, OpeningTimesOfATrapezoid) {
+  // GOA: 0 until 0.1 s, up to 4 cm^2 at 0.15, held to 0.40, down to 0.5 at 0.46, held. Samples at
+  // the corners and every 1 ms: the crossings are exact.
+  std::vector<double> t, g;
+  trapezoid(t, g);
   const auto r = opening_times(t, g, 0.05, 0.90);
   EXPECT_NEAR(r.goa_max, 4.0, 1e-12);
   EXPECT_NEAR(r.t_max, 0.15, 1e-9);
@@ -145,6 +150,24 @@ TEST(ValveMetrics, OpeningTimesOfATrapezoid) {
   EXPECT_NEAR(r.et, r.t_closed - r.t_open, 1e-12);
   EXPECT_NEAR(r.rvot, 0.9 * 0.05 - 0.05 * 0.05, 1e-9);
   EXPECT_NEAR(r.rvct, r.t_closed - r.t_close_start, 1e-12);
+}
+
+// The plateau is the largest 20 ms moving average: on the trapezoid above (flat top 4 from 150 to
+// 400 ms) it is 4 to rounding; with +-1 % flutter on the top (alternate samples, 1 ms apart) the
+// largest sample is 4.04 but the plateau stays within 0.06 % of 4 (21 samples per window, one
+// unpaired); a 21-sample bump of +0.4 on the top counts for 21/51 of it in a 50 ms window.
+TEST(ValveMetrics, PlateauIgnoresFlutter) {
+  std::vector<double> t, g;
+  trapezoid(t, g);
+  std::vector<double> gn = g;
+  for (int i = 151; i < 400; ++i) gn[i] *= 1 + (i % 2 ? 0.01 : -0.01);
+  EXPECT_NEAR(opening_times(t, g).goa_plateau, 4.0, 1e-12);
+  const auto noisy = opening_times(t, gn);
+  EXPECT_NEAR(noisy.goa_max, 4.04, 1e-12);
+  EXPECT_NEAR(noisy.goa_plateau, 4.0, 4.0 * 6e-4);
+  std::vector<double> gs = g;
+  for (int i = 200; i <= 220; ++i) gs[i] += 0.4;
+  EXPECT_NEAR(opening_times(t, gs, 0.05, 0.9, 0, 0.05).goa_plateau, 4.0 + 0.4 * 21.0 / 51.0, 1e-9);
 }
 
 TEST(ValveMetrics, OpeningTimesWhenNotOpenedOrNotClosed) {
