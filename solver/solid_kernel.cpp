@@ -50,24 +50,32 @@ inline void invert3(const double (&J)[9][L], double (&inv)[9][L], double (&det)[
 
 /// Velocity gradient on the mid-step geometry from the one on the end-of-step geometry: the
 /// rates belong to x^{n+1/2} = x^{n+1} - dt/2 v, and for an affine motion
-/// L_mid = L_end (I - dt/2 L_end)^-1 exactly. Without it a rigid rotation shows a spurious
+/// L_mid = L_end (I - h L_end)^-1, h = dt/2. Without it a rigid rotation shows a spurious
 /// D ~ omega^2 dt / 2, which does stress work (1e-3 of the energy in a 90 degree turn).
-/// Returns det(I - dt/2 L_end) = V_mid / V_end, for the stress work on the mid-step volume.
-inline double to_midstep(double (&Lv)[9], double half_dt) {
-  const double h = half_dt;
-  const double a = 1 - h * Lv[0], b = -h * Lv[1], c = -h * Lv[2], d = -h * Lv[3], e = 1 - h * Lv[4],
-               f = -h * Lv[5], g = -h * Lv[6], k = -h * Lv[7], i = 1 - h * Lv[8];
-  const double A = e * i - f * k, B = -(d * i - f * g), C = d * k - e * g;
-  const double det = a * A + b * B + c * C;
-  const double r = 1.0 / det;
-  const double inv[9] = {A * r, -(b * i - c * k) * r, (b * f - c * e) * r, B * r, (a * i - c * g) * r,
-                         -(a * f - c * d) * r, C * r, -(a * k - b * g) * r, (a * e - b * d) * r};
-  double out[9];
-  for (int p = 0; p < 3; ++p)
-    for (int q = 0; q < 3; ++q)
-      out[3 * p + q] = Lv[3 * p] * inv[q] + Lv[3 * p + 1] * inv[3 + q] + Lv[3 * p + 2] * inv[6 + q];
-  for (int p = 0; p < 9; ++p) Lv[p] = out[p];
+/// The inverse is taken as its series I + hL + (hL)^2: the rest is (h|L|)^3 ~ 1e-15 at a stable
+/// step, and it is two 3x3 products without a division, which vectorise over the lanes.
+/// Returns det(I - h L_end) = V_mid / V_end (exact), for the stress work on the mid-step volume.
+inline double to_midstep(double& l0, double& l1, double& l2, double& l3, double& l4, double& l5, double& l6,
+                         double& l7, double& l8, double h) {
+  const double a = 1 - h * l0, b = -h * l1, c = -h * l2, d = -h * l3, e = 1 - h * l4, f = -h * l5, g = -h * l6,
+               k = -h * l7, i = 1 - h * l8;
+  const double det = a * (e * i - f * k) - b * (d * i - f * g) + c * (d * k - e * g);
+  // M = I + h L (I + h L) = I + hL + (hL)^2.
+  const double p0 = 1 + h * l0, p1 = h * l1, p2 = h * l2, p3 = h * l3, p4 = 1 + h * l4, p5 = h * l5, p6 = h * l6,
+               p7 = h * l7, p8 = 1 + h * l8;  // I + hL
+  const double m0 = 1 + h * (l0 * p0 + l1 * p3 + l2 * p6), m1 = h * (l0 * p1 + l1 * p4 + l2 * p7),
+               m2 = h * (l0 * p2 + l1 * p5 + l2 * p8), m3 = h * (l3 * p0 + l4 * p3 + l5 * p6),
+               m4 = 1 + h * (l3 * p1 + l4 * p4 + l5 * p7), m5 = h * (l3 * p2 + l4 * p5 + l5 * p8),
+               m6 = h * (l6 * p0 + l7 * p3 + l8 * p6), m7 = h * (l6 * p1 + l7 * p4 + l8 * p7),
+               m8 = 1 + h * (l6 * p2 + l7 * p5 + l8 * p8);
+  const double o0 = l0 * m0 + l1 * m3 + l2 * m6, o1 = l0 * m1 + l1 * m4 + l2 * m7, o2 = l0 * m2 + l1 * m5 + l2 * m8;
+  const double o3 = l3 * m0 + l4 * m3 + l5 * m6, o4 = l3 * m1 + l4 * m4 + l5 * m7, o5 = l3 * m2 + l4 * m5 + l5 * m8;
+  const double o6 = l6 * m0 + l7 * m3 + l8 * m6, o7 = l6 * m1 + l7 * m4 + l8 * m7, o8 = l6 * m2 + l7 * m5 + l8 * m8;
+  l0 = o0, l1 = o1, l2 = o2, l3 = o3, l4 = o4, l5 = o5, l6 = o6, l7 = o7, l8 = o8;
   return det;
+}
+inline double to_midstep(double (&Lv)[9], double half_dt) {
+  return to_midstep(Lv[0], Lv[1], Lv[2], Lv[3], Lv[4], Lv[5], Lv[6], Lv[7], Lv[8], half_dt);
 }
 
 /// Stable step of the batch, thesis eq. 4-5/4-6: dt = L / (Q + sqrt(Q^2 + c^2)) with
@@ -218,10 +226,8 @@ BatchResult hex1(const SolidBlock& blk, SolidBlockState& st, std::size_t b, cons
   const double half_dt = 0.5 * step.dt;
 #pragma omp simd
   for (int l = 0; l < L; ++l) {
-    double Ll[9];
-    for (int c = 0; c < 9; ++c) Ll[c] = Lv[c][l];
-    vmid[l] = to_midstep(Ll, half_dt) * vol[l];
-    for (int c = 0; c < 9; ++c) Lv[c][l] = Ll[c];
+    vmid[l] = to_midstep(Lv[0][l], Lv[1][l], Lv[2][l], Lv[3][l], Lv[4][l], Lv[5][l], Lv[6][l], Lv[7][l], Lv[8][l],
+                         half_dt) * vol[l];
     D[0][l] = Lv[0][l];
     D[1][l] = Lv[4][l];
     D[2][l] = Lv[8][l];
