@@ -112,15 +112,13 @@ void Material::shell_stress(ShellBatch& b) const {
     }
     have_slope = true;
   }
-  if (!b.want_c2) {
-    for (int i = 0; i < n; ++i) {
-      b.sigma[i] = s0[i];
-      b.sigma[n + i] = s0[n + i];
-      b.sigma[2 * n + i] = s0[3 * n + i];
-      b.lambda3[i] = lam[i];
-    }
-    return;
+  for (int i = 0; i < n; ++i) {
+    b.sigma[i] = s0[i];
+    b.sigma[n + i] = s0[n + i];
+    b.sigma[2 * n + i] = s0[3 * n + i];
+    b.lambda3[i] = lam[i];
   }
+  if (!b.want_c2) return;
 
   if (!have_slope) {
     for (int k = 0; k < 9 * n; ++k) Fp[k] = F[k];
@@ -150,10 +148,6 @@ void Material::shell_stress(ShellBatch& b) const {
   const double inv_rho = 1.0 / rho_;
   for (int i = 0; i < n; ++i) {
     const double sxx = s0[i], syy = s0[n + i], sxy = s0[3 * n + i];
-    b.sigma[i] = sxx;
-    b.sigma[n + i] = syy;
-    b.sigma[2 * n + i] = sxy;
-    b.lambda3[i] = lam[i];
     // Membrane waves move the thickness-integrated stress: with mass per area rho0 h0 / det F2
     // conserved, the relevant stress is sigma_m = lambda3 sigma (per h0) and c^2 = det F2
     // lambda_max(acoustic tensor of sigma_m) / rho0 = J lambda_max(of sigma_m / lambda3) / rho0.

@@ -14,7 +14,7 @@ import sys
 
 sys.dont_write_bytecode = True
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from output_check_common import Checker, args, close, json_of, require_vtk, run  # noqa: E402
+from output_check_common import Checker, args, close, json_of, open_lsdyna, require_vtk, run  # noqa: E402
 
 PY = "/usr/bin/python3"
 
@@ -62,16 +62,7 @@ def check_family(C, tools, root, exp, label, pentahedron):
 
     # --- arrays, state by state, straight from vtkLSDynaReader ---
     from vtkmodules.vtkCommonDataModel import vtkMultiBlockDataSet
-    from vtkmodules.vtkIOLSDyna import vtkLSDynaReader
-    r = vtkLSDynaReader()
-    r.SetFileName(root)
-    r.UpdateInformation()
-    for i in range(r.GetNumberOfPointArrays()):
-        r.SetPointArrayStatus(i, 1)
-    for ct in range(7):
-        for i in range(r.GetNumberOfCellArrays(ct)):
-            r.SetCellArrayStatus(ct, i, 1)
-    r.SetDeformedMesh(0)  # points = geometry section: identify nodes by their reference position
+    r = open_lsdyna(root)  # points = geometry section: identify nodes by their reference position
     r.SetRemoveDeletedCells(1)
     r.SetDeletedCellsAsGhostArray(1)
     node_of = {key(x): nid for nid, x in exp["reference"].items()}

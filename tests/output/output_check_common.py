@@ -31,6 +31,22 @@ def require_vtk():
         sys.exit(SKIP)
 
 
+def open_lsdyna(path):
+    """vtkLSDynaReader on a d3plot family with every point and cell array switched on, points at
+    their reference positions (the geometry section), so nodes are identified by where they were."""
+    from vtkmodules.vtkIOLSDyna import vtkLSDynaReader
+    r = vtkLSDynaReader()
+    r.SetFileName(path)
+    r.UpdateInformation()
+    for i in range(r.GetNumberOfPointArrays()):
+        r.SetPointArrayStatus(i, 1)
+    for ct in range(7):
+        for i in range(r.GetNumberOfCellArrays(ct)):
+            r.SetCellArrayStatus(ct, i, 1)
+    r.SetDeformedMesh(0)
+    return r
+
+
 def run(cmd, ok=(0,)):
     p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     if p.returncode not in ok:

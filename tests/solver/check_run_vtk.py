@@ -18,6 +18,9 @@ import shutil
 import subprocess
 import sys
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "output"))
+from output_check_common import open_lsdyna  # noqa: E402
+
 E, NU, RHO = 1000.0, 0.3, 1.0e-9
 LAM = E * NU / ((1 + NU) * (1 - 2 * NU))
 MU = E / (2 * (1 + NU))
@@ -119,7 +122,6 @@ def main():
         return 2
     exe, work = sys.argv[1:]
     try:
-        from vtkmodules.vtkIOLSDyna import vtkLSDynaReader
         from vtkmodules.vtkCommonDataModel import vtkMultiBlockDataSet
     except ImportError as exc:
         print("SKIP: VTK is not importable (%s); install python3-vtk9, run with /usr/bin/python3" % exc)
@@ -141,15 +143,7 @@ def main():
         if p.returncode != 0:
             print("FAIL: %s: valsalva run exited %d\n%s%s" % (name, p.returncode, p.stdout[-2000:], p.stderr[-2000:]))
             return 1
-        r = vtkLSDynaReader()
-        r.SetFileName(os.path.join(out, "d3plot"))
-        r.UpdateInformation()
-        for i in range(r.GetNumberOfPointArrays()):
-            r.SetPointArrayStatus(i, 1)
-        for ct in range(7):
-            for i in range(r.GetNumberOfCellArrays(ct)):
-                r.SetCellArrayStatus(ct, i, 1)
-        r.SetDeformedMesh(0)  # points at their reference positions: the expected values follow from them
+        r = open_lsdyna(os.path.join(out, "d3plot"))  # reference positions: the expected values follow from them
         n = r.GetNumberOfTimeSteps()
         times = [r.GetTimeValue(k) for k in range(n)]
         # States every 0.002 from 0, written at the first step past each (the step is ~1e-6 here).

@@ -156,13 +156,7 @@ TEST(TimeStep, ShellIsAreaOverLongestSide) {
 // through bulk viscosity, so the balance is checked, not the rest state).
 TEST(Kinematics, LoadsOnHeldNodesDoNoWork) {
   st::Grid g{2, 2, 2, 1, 1, 1};
-  std::vector<int> all, top;
-  for (int k = 0; k <= g.nz; ++k)
-    for (int j = 0; j <= g.ny; ++j)
-      for (int i = 0; i <= g.nx; ++i) {
-        all.push_back(g.id(i, j, k));
-        if (k == g.nz) top.push_back(g.id(i, j, k));
-      }
+  const std::vector<int> all = st::grid_nodes(g), top = st::grid_nodes(g, [&](int, int, int k) { return k == g.nz; });
   const std::string common = st::elastic(1, 7.85e-9, 210000.0, 0.3) + "*SECTION_SOLID\n         1         1\n" +
                              "*PART\nblock\n         1         1         1\n" + st::hex_mesh(g) +
                              st::node_set(2, top) + "*LOAD_NODE_SET\n         2         3         1    -100.0\n" +
@@ -198,10 +192,7 @@ TEST(Kinematics, LoadsOnHeldNodesDoNoWork) {
 // step at the corner node and the absorbed energy grew without bound.
 TEST(Kinematics, BlockRestsInTheCornerOfTwoWalls) {
   st::Grid g{1, 1, 1, 1, 1, 1};
-  std::vector<int> all;
-  for (int k = 0; k <= 1; ++k)
-    for (int j = 0; j <= 1; ++j)
-      for (int i = 0; i <= 1; ++i) all.push_back(g.id(i, j, k));
+  const std::vector<int> all = st::grid_nodes(g);
   const double c = 0.5, s = std::sqrt(0.75);  // second wall's normal (-c, s, 0): y >= 0.577 x allowed
   // Unit cube -> parallelogram along the walls, (0.05, 0.1) from the corner.
   auto shape = [&](int, int, int, double& x, double& y, double&) {
@@ -239,10 +230,7 @@ TEST(Kinematics, BlockRestsInTheCornerOfTwoWalls) {
 // four times over), and stays so while the block coasts at V.
 TEST(PrescribedMotion, VelocityJumpBooksItsKineticEnergy) {
   st::Grid g{2, 1, 1, 2, 1, 1};
-  std::vector<int> all;
-  for (int k = 0; k <= g.nz; ++k)
-    for (int j = 0; j <= g.ny; ++j)
-      for (int i = 0; i <= g.nx; ++i) all.push_back(g.id(i, j, k));
+  const std::vector<int> all = st::grid_nodes(g);
   const double V = 100;
   st::Run r(st::header(1e-5, 0.5) + st::elastic(1, 7.85e-9, 210000.0, 0.3) +
             "*SECTION_SOLID\n         1         2\n*PART\nblock\n         1         1         1\n" + st::hex_mesh(g) +

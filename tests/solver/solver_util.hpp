@@ -27,6 +27,16 @@ struct Grid {
   int id(int i, int j, int k) const { return 1 + i + (nx + 1) * (j + (ny + 1) * k); }
 };
 
+/// Every node id of a grid, in id order; with `keep`, only those whose (i, j, k) it accepts.
+inline std::vector<int> grid_nodes(const Grid& g, std::function<bool(int, int, int)> keep = {}) {
+  std::vector<int> ids;
+  for (int k = 0; k <= g.nz; ++k)
+    for (int j = 0; j <= g.ny; ++j)
+      for (int i = 0; i <= g.nx; ++i)
+        if (!keep || keep(i, j, k)) ids.push_back(g.id(i, j, k));
+  return ids;
+}
+
 inline std::string node_line(int id, double x, double y, double z) {
   return fmt::format("{:8d}{:16.9g}{:16.9g}{:16.9g}\n", id, x, y, z);
 }
