@@ -173,6 +173,8 @@ struct Controls {
   long long end_cycle = 0;
   double dt_min_factor = 0;  ///< DTMIN
   double dt_init = 0, tssfac = 0.9, dt2ms = 0;
+  bool mass_scaling_first_step_only = false;  ///< MS1ST
+  double end_mass_percent = 0;  ///< ENDMAS: stop when mass scaling has added this % of the mass (<= 0: off)
   const Curve* dt_max_curve = nullptr;  ///< LCTM
   int isdo = 0;
   double q1 = 1.5, q2 = 0.06;

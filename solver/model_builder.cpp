@@ -203,6 +203,7 @@ class Builder {
     c.end_time = term->num("ENDTIM");
     c.end_cycle = term->integer("ENDCYC");
     c.dt_min_factor = term->num("DTMIN");
+    c.end_mass_percent = term->num("ENDMAS");
     if (c.end_time <= 0 && c.end_cycle <= 0)
       fail(term->loc, "*CONTROL_TERMINATION field ENDTIM: expected an end time > 0 (or ENDCYC > 0)");
     if (const Record* ts = d_.first("*CONTROL_TIMESTEP")) {
@@ -211,6 +212,7 @@ class Builder {
       if (c.tssfac < 0) fail(ts->loc, "*CONTROL_TIMESTEP field TSSFAC < 0 (a curve) is not supported by run");
       c.isdo = static_cast<int>(ts->num("ISDO"));
       c.dt2ms = ts->num("DT2MS");
+      c.mass_scaling_first_step_only = ts->integer("MS1ST") != 0;
       c.dt_max_curve = curve(ts->integer("LCTM"), *ts, "LCTM", false);
     }
     if (const Record* bv = d_.first("*CONTROL_BULK_VISCOSITY")) {

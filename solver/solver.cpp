@@ -160,6 +160,10 @@ bool Solver::initialize() {
   s_.dt = 0;
   internal_forces();
   if (fail_.kind != StepFailure::Kind::None) return false;
+  // The kernels take an element's step before they scale its mass: evaluate once more (dt = 0
+  // changes no state) so that the first step is already the scaled one.
+  if (s_.added_mass > 0) internal_forces();
+  if (fail_.kind != StepFailure::Kind::None) return false;
   external_forces(0);
   accelerations();
   if (fail_.kind != StepFailure::Kind::None) return false;
@@ -407,7 +411,8 @@ void Solver::internal_forces() {
   StepInfo si;
   si.dt = s_.dt;
   si.time = s_.time;
-  si.dt2ms = m_.controls.dt2ms;
+  // MS1ST: the mass found at t = 0 is kept; later steps add none.
+  si.dt2ms = m_.controls.mass_scaling_first_step_only && s_.cycle > 0 ? 0.0 : m_.controls.dt2ms;
   si.tssfac = m_.controls.tssfac;
   si.cycle = s_.cycle;
   const std::size_t ns = m_.solids.size();
@@ -456,7 +461,11 @@ void Solver::internal_forces() {
   if (work_.empty()) ctl = rigid_step_;  // rigid parts only
   s_.control = ctl;
   element_cycles_ += deformable_elements_;
-  if (mass_changed) update_masses();
+  if (mass_changed) {
+    update_masses();
+    check_added_mass();
+    if (fail_.kind != StepFailure::Kind::None) return;
+  }
   // Gather corner forces by node, in the fixed corner order.
   const std::size_t n = m_.node_count();
   const double* cf = s_.corner_f.data();
@@ -488,6 +497,40 @@ void Solver::internal_forces() {
     s_.my[i] = mo[1];
     s_.mz[i] = mo[2];
   }
+}
+
+/// ENDMAS: mass scaling that keeps feeding a collapsing element would hide it behind ever more mass
+/// (and, unbounded, overflow); stop instead and name the element that gained the most.
+void Solver::check_added_mass() {
+  const double pct = m_.controls.end_mass_percent;
+  double model_mass = 0;
+  for (double v : m_.mass) model_mass += v;
+  if (!(pct > 0) || !(s_.added_mass > 0.01 * pct * model_mass)) return;
+  double worst = -1;
+  std::string who = "-";
+  auto consider = [&](double am, double own, deck::Id id, int part, bool shell) {
+    if (own > 0 && am / own > worst) {
+      worst = am / own;
+      who = fmt::format("{} {} (part {}), {:.3g} times its own mass", shell ? "shell" : "element", id,
+                        m_.parts[part].id, worst);
+    }
+  };
+  for (std::size_t b = 0; b < m_.solids.size(); ++b) {
+    const SolidBlock& blk = m_.solids[b];
+    const double rho = blk.material->density();
+    for (std::size_t q = 0; q < blk.count; ++q)
+      consider(s_.solids[b].added_mass[q], rho * blk.vol0[q], blk.ids[q], blk.part, false);
+  }
+  for (std::size_t b = 0; b < m_.shells.size(); ++b) {
+    const ShellBlock& blk = m_.shells[b];
+    const double rho = blk.material->density();
+    for (std::size_t q = 0; q < blk.count; ++q)
+      consider(s_.shells[b].added_mass[q], rho * blk.area0[q] * blk.thick0[q], blk.ids[q], blk.part, true);
+  }
+  fail_ = {StepFailure::Kind::MassIncrease,
+           fmt::format("mass scaling has added {:.4g} ({:.3g} % of the model's mass {:.4g}) at t = {:.6g}, cycle {}, "
+                       "more than ENDMAS = {:g} % (*CONTROL_TERMINATION); most to {}", s_.added_mass,
+                       100 * s_.added_mass / model_mass, model_mass, s_.time, s_.cycle, pct, who)};
 }
 
 void Solver::update_masses() {

@@ -12,7 +12,7 @@ namespace valsalva::solver {
 
 /// Why step() could not go on.
 struct StepFailure {
-  enum class Kind { None, NegativeVolume, NotFinite, TimeStepCollapse } kind = Kind::None;
+  enum class Kind { None, NegativeVolume, NotFinite, TimeStepCollapse, MassIncrease } kind = Kind::None;
   std::string message;  ///< "element 12 (part 3) has a negative volume (-1.2e-3) at t = ..., cycle ..."
 };
 
@@ -51,6 +51,7 @@ class Solver {
   void apply_motion(double dt, double dt_avg);
   void apply_walls(double t_new);
   void update_masses();
+  void check_added_mass();
   void kinetic_energy();
   double next_step() const;
   StepControl rigid_element_step();

@@ -1,0 +1,99 @@
+// Mass scaling (*CONTROL_TIMESTEP DT2MS, MS1ST; *CONTROL_TERMINATION ENDMAS). An element's step
+// is L / c with c^2 = E / rho (nu = 0, at rest: no bulk viscosity), and it grows with sqrt(rho), so
+// reaching a target step T takes the mass m ((T / dt_e)^2 - 1). Scaled elements carry waves at
+// c sqrt(m / (m + added)).
+#include "solver_util.hpp"
+
+namespace {
+const double E = 210000, rho = 7.85e-9;  // MPa, t/mm^3
+const double c = std::sqrt(E / rho);      // mm/s
+
+std::string controls(double tend, double dt2ms, int ms1st = 0, double endmas = 1e8) {
+  return fmt::format(
+      "*KEYWORD\n*CONTROL_TERMINATION\n{:.17g},{},{},{},{:.17g}\n"
+      "*CONTROL_TIMESTEP\n{},{},{},{},{:.17g},{},{},{}\n",
+      tend, 0, 0.0, 0.0, endmas, 0.0, 0.9, 0, 0.0, dt2ms, 0, 0, ms1st);
+}
+
+/// A bar of n elements along x, 1 x 1 mm in section; the first `thin` elements are 0.5 mm long.
+std::string bar(int n, int thin, const std::string& head, double v0 = 0) {
+  st::Grid g{n, 1, 1, double(n), 1.0, 1.0};
+  auto x_of = [&](int i) { return i <= thin ? 0.5 * i : 0.5 * thin + (i - thin); };
+  std::string d = head + st::elastic(1, rho, E, 0.0) + "*SECTION_SOLID\n         1         1\n*PART\nbar\n" +
+                  "         1         1         1\n" +
+                  st::hex_mesh(g, 1, [&](int i, int, int, double& x, double&, double&) { x = x_of(i); });
+  if (v0 != 0) {
+    std::vector<int> left;
+    for (int j = 0; j <= 1; ++j)
+      for (int k = 0; k <= 1; ++k) left.push_back(g.id(0, j, k));
+    d += st::node_set(1, left) + "*BOUNDARY_PRESCRIBED_MOTION_SET\n         1         1         0         1\n" +
+         st::curve(1, {{0, v0}, {1, v0}});
+  }
+  return d + "*END\n";
+}
+}  // namespace
+
+// DT2MS < 0: only the elements whose step is below |DT2MS| gain mass, exactly enough to reach it.
+TEST(MassScaling, OnlyElementsBelowTheTargetGainMass) {
+  const double target = 0.8 / c;  // the 0.5 mm elements step at 0.5 / c, the 1 mm ones at 1 / c
+  st::Run r(bar(20, 4, controls(1, -target)));
+  const double m_thin = rho * 0.5;
+  EXPECT_NEAR(r.s().added_mass, 4 * m_thin * (0.8 * 0.8 / (0.5 * 0.5) - 1), 1e-9 * m_thin);
+  EXPECT_NEAR(r.s().dt, 0.9 * target, 1e-9 * target);
+  const auto& am = r.s().solids[0].added_mass;
+  for (int q = 4; q < 20; ++q) EXPECT_EQ(am[static_cast<std::size_t>(q)], 0.0) << "element " << q + 1;
+}
+
+// DT2MS > 0: every element is brought to the target. At twice the natural step each element
+// weighs four times as much, and a wave runs at half the speed. A tension wave: in compression the
+// bulk viscosity lowers the step of the elements in the front, which then gain mass too.
+TEST(MassScaling, UniformScalingHalvesTheWaveSpeed) {
+  const int n = 200;
+  const double target = 2.0 / c, v0 = -1000;
+  const double t = 0.6 * n / (0.5 * c);
+  st::Run r(bar(n, 0, controls(t, target), v0));
+  EXPECT_NEAR(r.s().added_mass, 3 * rho * n, 1e-9 * rho * n);
+  EXPECT_NEAR(r.s().dt, 0.9 * target, 1e-9 * target);
+  r.until(t);
+  st::Grid g{n, 1, 1, double(n), 1.0, 1.0};
+  int front = 0;
+  auto v_of = [&](int i) {
+    double v = 0;
+    for (int j = 0; j <= 1; ++j)
+      for (int k = 0; k <= 1; ++k) v += r.s().vx[r.node(g.id(i, j, k))] / 4;
+    return v;
+  };
+  while (front < n && v_of(front) < v0 / 2) ++front;
+  // The front spreads over a few elements, as without scaling (Wave.FrontSpeed...): 2 elements.
+  EXPECT_NEAR(front, 0.5 * c * r.s().time, 2.0);
+}
+
+// Without MS1ST, elements that shorten under load keep gaining mass; with it, the mass found at
+// t = 0 is kept. Compression lowers an element's step through the bulk viscosity.
+TEST(MassScaling, FirstStepOnlyKeepsTheInitialMass) {
+  const double target = 1.01 / c;  // just above the 1 mm elements' step: 2 % each at t = 0
+  const double t = 20 / c;
+  st::Run every(bar(40, 0, controls(t, -target, 0), 1000));
+  st::Run first(bar(40, 0, controls(t, -target, 1), 1000));
+  const double initial = 40 * rho * (1.01 * 1.01 - 1);
+  EXPECT_NEAR(every.s().added_mass, initial, 1e-9 * initial);
+  EXPECT_NEAR(first.s().added_mass, initial, 1e-9 * initial);
+  every.until(t);
+  first.until(t);
+  EXPECT_GT(every.s().added_mass, 1.05 * initial);
+  EXPECT_NEAR(first.s().added_mass, initial, 1e-9 * initial);
+}
+
+// ENDMAS: more added mass than ENDMAS percent of the model stops the run, naming the element.
+TEST(MassScaling, EndMassStopsTheRun) {
+  try {
+    st::Run r(bar(10, 2, controls(1, -2.0 / c, 0, 100)));
+    FAIL() << "expected the ENDMAS stop";
+  } catch (const std::runtime_error& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("ENDMAS = 100 %"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("most to element 1 (part 1), 15 times its own mass"), std::string::npos) << msg;
+  }
+  // Below the limit the same deck runs.
+  EXPECT_NO_THROW(st::Run(bar(10, 2, controls(1, -2.0 / c, 0, 1000))));
+}
