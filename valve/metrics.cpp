@@ -179,9 +179,12 @@ OpeningTimes opening_times(std::span<const double> t, std::span<const double> g,
   for (std::size_t i = imax; i < n; ++i)
     if (g[i] >= hi) ic = i;
   if (ic + 1 < n) r.t_close_start = crossing(t[ic], g[ic], t[ic + 1], g[ic + 1], hi);
-  // Full closure: first sample after that at or below the closing level.
+  // Full closure: first sample after that at or below the closing level. Not determined while the
+  // valve is still closing at the end of the run (the smallest GOA is the last sample and not 0), nor
+  // when the closing swing is so small that the closing level lies above the full-opening one.
   const double lo_close = r.regurgitant + f_lo * (r.goa_max - r.regurgitant);
-  for (std::size_t i = ic + 1; i < n; ++i)
+  const bool closed = lo_close < hi && (imin + 1 < n || g[imin] <= 0);
+  for (std::size_t i = ic + 1; closed && i < n; ++i)
     if (g[i] <= lo_close) {
       r.t_closed = crossing(t[i - 1], g[i - 1], t[i], g[i], lo_close);
       break;

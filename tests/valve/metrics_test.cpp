@@ -183,6 +183,21 @@ TEST(ValveMetrics, OpeningTimesWhenNotOpenedOrNotClosed) {
   EXPECT_TRUE(std::isnan(opening.t_closed));
   EXPECT_TRUE(std::isnan(opening.et));
   EXPECT_TRUE(std::isnan(opening_times({}, {}).goa_max));
+  // Still closing at the end (the smallest GOA is the last sample): no full closure, although the
+  // closure has started; a valve that reaches 0 at the last sample has closed.
+  const std::vector<double> t5 = {0, 0.1, 0.2, 0.3, 0.4};
+  const auto closing = opening_times(t5, std::vector<double>{0, 4, 4, 3.5, 3.4});
+  EXPECT_NEAR(closing.t_close_start, 0.2 + 0.1 * 0.4 / 0.5, 1e-12);
+  EXPECT_TRUE(std::isnan(closing.t_closed));
+  EXPECT_TRUE(std::isnan(closing.rvct));
+  const auto shut = opening_times(t5, std::vector<double>{0, 4, 4, 2, 0});
+  EXPECT_NEAR(shut.t_closed, 0.3 + 0.1 * (2 - 0.2) / 2, 1e-12);
+  EXPECT_GT(shut.t_closed, shut.t_close_start);
+  // A run that ends just after the closure started, a little below 90 % of the maximum (the case
+  // that once reported a full closure before the closure began): not closed.
+  const auto barely = opening_times(t5, std::vector<double>{0, 1, 0.9002, 0.8995, 0.8972});
+  EXPECT_FALSE(std::isnan(barely.t_close_start));
+  EXPECT_TRUE(std::isnan(barely.t_closed));
   // A flicker below the opening floor is no opening.
   const auto flicker = opening_times(t, std::vector<double>{0, 0.01, 0.002, 0.004}, 0.05, 0.9, 0.05);
   EXPECT_NEAR(flicker.goa_max, 0.01, 1e-15);
@@ -242,14 +257,15 @@ TEST(ValveMetrics, PrincipalAndVonMisesStresses) {
 
 TEST(ValveMetrics, FilesParseBack) {
   valvetest::TempDir dir("files");
-  const std::vector<double> t = {0, 0.1, 0.2, 0.3}, g = {0, 1.5, 2.25, 0.125};
+  // Closed at 0.3 s and still closed at the last sample (0.4 s).
+  const std::vector<double> t = {0, 0.1, 0.2, 0.3, 0.4}, g = {0, 1.5, 2.25, 0.125, 0.125};
   ValveMetrics m;
   m.times = opening_times(t, g);
   m.max_principal = {1.06, 2743, 0.167};
   m.von_mises = {1.01, 2680, 0.167};
   m.critical.push_back({"belly", 12, {0.2, 0.9, 1.0}, {0.3, kNoValue, kNoValue}});
-  m.samples = 4;
-  m.end_time = 0.3;
+  m.samples = 5;
+  m.end_time = 0.4;
   m.run_message = "quote \" and backslash \\";
   m.complete = true;
   write_file_atomic(dir.file("valve_metrics.json"), metrics_json(m));
@@ -274,7 +290,7 @@ TEST(ValveMetrics, FilesParseBack) {
   const std::string csv = valvetest::read_text(dir.file("goa.csv"));
   EXPECT_EQ(csv.substr(0, csv.find('\n')), "time_s,goa_cm2");
   EXPECT_NE(csv.find("0.2,2.25\n"), std::string::npos);
-  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 6);
 
   Trace lv{"LV pressure", {0, 0.1, 0.2, 0.3}, {0.001, 0.02, 0.016, 0.001}};
   const std::string svg = goa_svg(t, g, {lv}, "case <A & B>", m.times);
