@@ -20,7 +20,7 @@ namespace fs = std::filesystem;
 struct DeckArgs {
   std::string case_name, output, waveforms, symmetry = "motion";
   long long density = 0;
-  double thickness = 0, c1 = 0, rho = 0, dt2ms = 0, damping = 0, tssfac = 0.8, tend = 0;
+  double thickness = 0, c1 = 0, rho = 0, dt2ms = 0, damping = 100, tssfac = 0.8, tend = 0;
   bool shells = false;
   int elform = 1, leaflet_elform = 2;
 };
@@ -128,8 +128,9 @@ void add_valve_commands(CLI::App& app, Commands& cmds) {
       ->check(CLI::IsMember({"rigidwall", "motion"}));
   deck->add_option("--dt2ms", a.dt2ms, "mass scaling: elements whose step is below this get mass (s)")
       ->check(CLI::PositiveNumber);
-  deck->add_option("--damping", a.damping, "*DAMPING_GLOBAL mass-proportional damping constant (1/s)")
-      ->check(CLI::PositiveNumber);
+  deck->add_option("--damping", a.damping,
+                   "*DAMPING_GLOBAL mass-proportional damping constant, *PARAMETER DAMP (1/s; default 100, 0: none)")
+      ->check(CLI::NonNegativeNumber);
   deck->add_option("--tssfac", a.tssfac, "time step scale factor (default 0.8)")->check(CLI::Range(0.01, 1.0));
   deck->add_option("--tend", a.tend, "end time (default one beat, 60/70 s)")->check(CLI::PositiveNumber);
   deck->add_option("--waveforms", a.waveforms, "folder of the <case>_curves.k files (default: found)");
@@ -146,7 +147,7 @@ void add_valve_commands(CLI::App& app, Commands& cmds) {
     if (a.leaflet_elform != 2) command += fmt::format(" --leaflet-elform {}", a.leaflet_elform);
     if (a.symmetry != "motion") command += " --symmetry " + a.symmetry;
     if (a.dt2ms > 0) command += fmt::format(" --dt2ms {}", a.dt2ms);
-    if (a.damping > 0) command += fmt::format(" --damping {}", a.damping);
+    if (a.damping != 100) command += fmt::format(" --damping {}", a.damping);
     if (a.tssfac != 0.8) command += fmt::format(" --tssfac {}", a.tssfac);
     if (a.tend > 0) command += fmt::format(" --tend {}", a.tend);
   });

@@ -53,7 +53,12 @@ struct DeckOptions {
   double qm = 1.0;                ///< hourglass coefficient of IHQ 6
   double tssfac = 0.8;
   double dt2ms = 0;               ///< > 0: mass scaling of elements below this step (DT2MS = -dt2ms)
-  double damping = 0;             ///< *DAMPING_GLOBAL VALDMP (1/s); 0: none
+  /// *DAMPING_GLOBAL VALDMP = *PARAMETER DAMP (1/s); 0: none. The dry model has neither blood nor
+  /// tissue viscosity: undamped, the leaflet rings for the whole beat and its largest GOA rides on
+  /// that ringing, so that GOA(C1) jitters by +-2 % between C1 values 0.5 % apart (a C1 search
+  /// cannot pin C1 better than +-4 %). 100 /s damps the few-ms flutter (about 2.5 % of critical
+  /// at 300 Hz) and leaves the stenotic opening (RVOT) within 1 % (valve/README.md, "Damping").
+  double damping = 100;
   double end_time = 60.0 / 70.0;  ///< one beat at 70 /min
   double d3plot_dt = 0.005, glstat_dt = 0.001, sample_dt = 0.001;
   double stretch = 0.20;          ///< axial stretch of the whole model (thesis §4.3)
