@@ -79,7 +79,7 @@ local function log_slope(c_a, g_a, c_b, g_b)
 end
 
 --- The evaluated point nearest (in ln C1) to c, preferring the other side of the target.
-local function neighbour(ev, c, g, target)
+local function neighbour(ev, c, g, target, any_side)
   local near, near_any
   local function closer(h, best) return not best or math.abs(math.log(h.c1 / c)) < math.abs(math.log(best.c1 / c)) end
   for _, h in ipairs(ev.hist) do
@@ -88,6 +88,7 @@ local function neighbour(ev, c, g, target)
       if (h.goa > target) ~= (g > target) and closer(h, near) then near = h end
     end
   end
+  if any_side then return near_any end
   return near or near_any
 end
 
@@ -95,7 +96,7 @@ local function finish(method, ev, target, tol, c, g, extra, probe)
   if probe then
     -- The local slope needs a nearby point: if none is within 25 % in C1, one more run at 10 % towards
     -- the other side of the target (it may also be the better answer).
-    local near = neighbour(ev, c, g, target)
+    local near = neighbour(ev, c, g, target, true)
     if not near or math.abs(math.log(near.c1 / c)) > math.log(1.25) then
       local cp = c * (g > target and 1.1 or 1 / 1.1)
       local gp = ev.one(cp)
@@ -165,7 +166,8 @@ function M.thesis(goa_of, target, opts)
 end
 
 --- Bracketing on ln C1 then Brent's method. opts: start (default 0.1 MPa), tol (default 0.01),
---- max_runs, c1_min / c1_max (default 1e-4 / 1e3 MPa), jobs + goa_of_many (parallel bracketing).
+--- max_runs, c1_min / c1_max (default 1e-4 / 1e3 MPa), prior_slope (default -0.5: the first step),
+--- jobs + goa_of_many (parallel bracketing).
 function M.brent(goa_of, target, opts)
   opts = opts or {}
   local tol = opts.tol or 0.01
@@ -188,7 +190,14 @@ function M.brent(goa_of, target, opts)
   local f0 = f_of(g0)
   local dir = f0 > 0 and 1 or -1
   local ua, fa, ub, fb = u0, f0, nil, nil
-  local du = dir * math.log(2)
+  -- First step: the log-log line of slope opts.prior_slope (default -0.5, the J curve where C1 is
+  -- identifiable: valve decks and thesis Fig. 4.5 give -0.4 .. -0.6) through the start predicts the
+  -- crossing; overshoot it by 30 % so that one run usually brackets it.
+  local prior = math.abs(opts.prior_slope or -0.5)
+  local function step_of(want)
+    return dir * math.min(math.log(10), math.max(math.log(1.5), math.abs(want) / jobs))
+  end
+  local du = step_of(1.3 * f0 / prior)
   while true do
     local cands = {}
     for j = 1, jobs do cands[j] = ua + j * du end
@@ -213,7 +222,7 @@ function M.brent(goa_of, target, opts)
     local slope = (fa - f_prev) / (ua - u_prev)
     local want = (slope ~= 0 and slope == slope) and (-fa / slope) * 1.3 or dir * math.log(4)
     if want * dir <= 0 then want = dir * math.log(4) end
-    du = dir * math.min(math.log(10), math.max(math.log(1.5), math.abs(want) / jobs))
+    du = step_of(want)
   end
 
   -- 2. Brent's method (van Wijngaarden-Dekker-Brent) on [ua, ub] in u = ln C1.

@@ -55,6 +55,15 @@ TEST_F(Search, BrentRecoversAKnownC1) {
   }
 }
 
+TEST_F(Search, FirstStepFromThePriorSlopeBrackets) {
+  // The damped patient-1 shell model falls as C1^-0.45 near its thesis C1 (docs/valve.md): from
+  // 0.6 MPa the first step (prior slope -0.5, 30 % overshoot) brackets 1.35, and Brent finishes.
+  ASSERT_EQ(lt::run(lua, "curves.shell = function(c) return 0.2859 * (c / 1.435) ^ -0.45 end"), "");
+  ASSERT_EQ(search("shell", 1.35, "brent", ", start = 0.6, tol = 0.005"), "");
+  EXPECT_NEAR(num("c") / 1.35, 1.0, 0.01);
+  EXPECT_LE(num("runs"), 5);
+}
+
 TEST_F(Search, ThesisMethodConvergesWithMoreRuns) {
   // Patient 1, from 0.1 MPa in 0.1 MPa steps (as Fig. 4.3 would be run): brackets 1.35 between 1.3
   // and 1.4, interpolates linearly, checks the interpolated C1 with one more run.
