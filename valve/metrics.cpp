@@ -180,10 +180,17 @@ OpeningTimes opening_times(std::span<const double> t, std::span<const double> g,
     if (g[i] >= hi) ic = i;
   if (ic + 1 < n) r.t_close_start = crossing(t[ic], g[ic], t[ic + 1], g[ic + 1], hi);
   // Full closure: first sample after that at or below the closing level. Not determined while the
-  // valve is still closing at the end of the run (the smallest GOA is the last sample and not 0), nor
-  // when the closing swing is so small that the closing level lies above the full-opening one.
+  // valve is still closing at the end of the run (the smallest GOA is the last sample and the GOA
+  // fell by more than FLO of the swing over the last window: a closed valve that merely creeps
+  // has closed), nor when the swing is so small that the closing level lies above the opening one.
   const double lo_close = r.regurgitant + f_lo * (r.goa_max - r.regurgitant);
-  const bool closed = lo_close < hi && (imin + 1 < n || g[imin] <= 0);
+  bool still_closing = false;
+  if (imin + 1 == n && g[imin] > 0) {
+    std::size_t j = n - 1;
+    while (j > 0 && t[j] > t[n - 1] - window_s) --j;
+    still_closing = g[j] - g[n - 1] > f_lo * (r.goa_max - r.regurgitant);
+  }
+  const bool closed = lo_close < hi && !still_closing;
   for (std::size_t i = ic + 1; closed && i < n; ++i)
     if (g[i] <= lo_close) {
       r.t_closed = crossing(t[i - 1], g[i - 1], t[i], g[i], lo_close);

@@ -185,6 +185,13 @@ TEST(ValveMetrics, OpeningTimesWhenNotOpenedOrNotClosed) {
   EXPECT_TRUE(std::isnan(opening_times({}, {}).goa_max));
   // Still closing at the end (the smallest GOA is the last sample): no full closure, although the
   // closure has started; a valve that reaches 0 at the last sample has closed.
+  // A closed valve whose small GOA still creeps down (a healthy leaflet pressed on the planes) has
+  // closed, although its last sample is the smallest.
+  std::vector<double> tc, gc;
+  trapezoid(tc, gc);
+  for (std::size_t i = 461; i < gc.size(); ++i) gc[i] = 0.0007 - 1e-8 * static_cast<double>(i);
+  const auto creeping = opening_times(tc, gc);
+  EXPECT_FALSE(std::isnan(creeping.t_closed));
   const std::vector<double> t5 = {0, 0.1, 0.2, 0.3, 0.4};
   const auto closing = opening_times(t5, std::vector<double>{0, 4, 4, 3.5, 3.4});
   EXPECT_NEAR(closing.t_close_start, 0.2 + 0.1 * 0.4 / 0.5, 1e-12);
