@@ -61,6 +61,7 @@ class HeartTissue final : public Material {
   /// P + C max(b1, b2, b3): the stiffest small-strain longitudinal wave (along the fibre for the
   /// usual b1 > b2).
   double longitudinal_modulus() const override;
+  double penalty_bulk() const override { return p_.p; }
   bool anisotropic() const override { return true; }
   const MaterialAxes* axes() const override { return &axes_; }
   void solid_stress(SolidBatch& b) const override;

@@ -77,6 +77,10 @@ class Material {
   virtual double longitudinal_modulus() const {
     return bulk_modulus() + 4.0 / 3.0 * shear_modulus();
   }
+  /// P of a penalty volumetric energy U = P/4 (J^2 - 1 - 2 ln J), whose part of rho0 c^2 is
+  /// P (J^2 + 1) / 2 and does not stiffen with the deviatoric law; 0 for laws without one. The
+  /// hourglass control takes its stiffening from c^2 without this part.
+  virtual double penalty_bulk() const { return 0; }
   /// Small-strain dilatational wave speed sqrt(longitudinal_modulus() / rho0), length/time. Equals
   /// SolidBatch::c2 at F = I (square root).
   double initial_wave_speed() const;

@@ -360,6 +360,11 @@ BatchResult hex1(const SolidBlock& blk, SolidBlockState& st, std::size_t b, cons
       const double E0 = 9.0 * m.bulk_modulus() * m.shear_modulus() / (3.0 * m.bulk_modulus() + m.shear_modulus());
       const double G0 = m.shear_modulus();
       const double M0 = m.longitudinal_modulus();
+      // The stiffening of the law is that of c^2 without a penalty bulk term: with P = 100 C the
+      // bulk part hides the exponential stiffening of the tissue (c^2 up 36 % while the fibre
+      // modulus is up 5x), and hourglass modes that grow soft against a stiffened wall take over a
+      // pressurised valve root (hourglass energy 43 % of the internal energy at t = 0.15 s).
+      const double pb = m.penalty_bulk() / rho0;
 #pragma omp simd
       for (int l = 0; l < L; ++l) {
         // Local hourglass rates, integrated in the corotational frame (objective).
@@ -374,7 +379,11 @@ BatchResult hex1(const SolidBlock& blk, SolidBlockState& st, std::size_t b, cons
             rate[mm][a] = r;
           }
         // Stiffening laws: moduli follow the current wave speed.
-        const double stiff = std::clamp(c2[l] / (c20[l] > 0 ? c20[l] : 1.0), 1.0, 1e4);
+        const double J = vol[l] / v0[l];
+        const double vol_part = 0.5 * pb * (J * J + 1.0);
+        const double dev0 = c20[l] - pb;
+        const double stiff =
+            dev0 > 0 ? std::clamp((c2[l] - vol_part) / dev0, 1.0, 1e4) : std::clamp(c2[l] / (c20[l] > 0 ? c20[l] : 1.0), 1.0, 1e4);
         const double Vv = vol[l];
         const double a = hl[0][l], bb = hl[1][l], cc = hl[2][l];
         // Generalised hourglass forces P(Q) of the stiffness forms (linear in Q this step).
