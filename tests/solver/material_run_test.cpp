@@ -77,10 +77,12 @@ struct Guccione {
   }
 };
 
-// *BOUNDARY_PRESCRIBED_MOTION_NODE displacement curves (VAD 2) that move every node with x = F(t) X
+using NodeMotion = std::function<std::array<double, 3>(const std::array<double, 3>& X, double t)>;  // x(X, t)
+
+// *BOUNDARY_PRESCRIBED_MOTION_NODE displacement curves (VAD 2) that move every node to x(X, t)
 // (curve points every T/n: the motion at the curve points, in particular at T, is exact).
-std::string drive_all(const std::vector<std::pair<int, std::array<double, 3>>>& nodes, const Motion& F, double T,
-                      int n, int dofs = 3) {
+std::string drive_nodes(const std::vector<std::pair<int, std::array<double, 3>>>& nodes, const NodeMotion& x, double T,
+                        int n, int dofs = 3) {
   std::string s = "*BOUNDARY_PRESCRIBED_MOTION_NODE +\n", curves;
   int lc = 1000;
   for (const auto& [id, X] : nodes)
@@ -90,12 +92,21 @@ std::string drive_all(const std::vector<std::pair<int, std::array<double, 3>>>& 
       curves += fmt::format("*DEFINE_CURVE +\n{:20d}\n", lc);
       for (int k = 0; k <= n + 1; ++k) {
         const double t = T * k / n;  // one point past T so the curve covers the last step
-        const M3 f = F(t);
-        const double u = f[c][0] * X[0] + f[c][1] * X[1] + f[c][2] * X[2] - X[c];
-        curves += fmt::format("{:20.12e}{:20.12e}\n", t, u);
+        curves += fmt::format("{:20.12e}{:20.12e}\n", t, x(X, t)[c] - X[c]);
       }
     }
   return s + curves;
+}
+
+// The homogeneous motion x = F(t) X.
+std::string drive_all(const std::vector<std::pair<int, std::array<double, 3>>>& nodes, const Motion& F, double T,
+                      int n, int dofs = 3) {
+  return drive_nodes(nodes, [&](const std::array<double, 3>& X, double t) {
+    const M3 f = F(t);
+    std::array<double, 3> x{};
+    for (int c = 0; c < 3; ++c) x[c] = f[c][0] * X[0] + f[c][1] * X[1] + f[c][2] * X[2];
+    return x;
+  }, T, n, dofs);
 }
 
 std::vector<std::pair<int, std::array<double, 3>>> grid_nodes(const st::Grid& g, bool shell) {
@@ -178,6 +189,55 @@ TEST(MaterialRun, HeartTissueHexStretchedAlongFibreThenRotated) {
     // end-of-step geometry gave 1.4e-3 here).
     EXPECT_NEAR(r.s().energy.internal, m.energy(l1, l2, l3), 1e-6 * m.energy(l1, l2, l3));
   }
+}
+
+// IHQ 6 on a stiffened tissue: one element is stretched isochorically along its fibre to 1.3
+// over [0, T] (an affine motion: no hourglass work), then an hourglass mode of amplitude d
+// (u_z = d Gamma_1, the eta-zeta mode) is ramped in over [T, 2T]. Its stiffness energy must follow
+// the law's deviatoric stiffening, C e^Q (b1 + 2 |g|^2) lambda^4 / (C b1) ~ 37 here, times the
+// geometry (1 / c^2 for this mode, c the z size: 1.3) ~ 48, not the ratio of c^2 itself, which
+// the penalty bulk P = 100 C dominates (~5 with the same geometry).
+TEST(MaterialRun, HeartTissueHourglassStiffensWithTheFibre) {
+  Guccione m;
+  m.p = 100 * m.c;
+  const double l1 = 1.3, lt = 1 / std::sqrt(l1), d = 1e-4;
+  constexpr double kGamma1[8] = {1, 1, -1, -1, -1, -1, 1, 1};
+  st::Grid g{1, 1, 1, 1, 1, 1};
+  auto hourglass_energy = [&](double l) {
+    const double lat = 1 / std::sqrt(l);
+    const NodeMotion x = [&](const std::array<double, 3>& X, double t) {
+      const double a = std::min(t / kT, 1.0), b = std::clamp((t - kT) / kT, 0.0, 1.0);
+      // Node k of the hex: (i, j, k) from X; LS-DYNA order 1-4 bottom (z = 0), 5-8 top.
+      const int i = X[0] > 0.5, j = X[1] > 0.5, kk = X[2] > 0.5;
+      static constexpr int order[2][2][2] = {{{0, 4}, {3, 7}}, {{1, 5}, {2, 6}}};  // [i][j][k]
+      const double s = kGamma1[order[i][j][kk]];
+      return std::array<double, 3>{X[0] * (1 + a * (l - 1)), X[1] * (1 + a * (lat - 1)),
+                                   X[2] * (1 + a * (lat - 1)) + b * d * s};
+    };
+    const std::string deck = st::header(2 * kT) + m.deck(1, 1) +
+                             fmt::format("*SECTION_SOLID\n{:10d}{:10d}\n*HOURGLASS\n{:10d}{:10d}{:10.4g}\n", 1, 1,
+                                         1, 6, 1.0) +
+                             fmt::format("*PART\nblock\n{:10d}{:10d}{:10d}{:10d}{:10d}\n", 1, 1, 1, 0, 1) +
+                             st::hex_mesh(g) + drive_nodes(grid_nodes(g, false), x, 2 * kT, 800) + "*END\n";
+    st::Run r(deck);
+    r.until(kT);
+    const double before = r.s().energy.hourglass;
+    EXPECT_LT(std::fabs(before), 1e-12) << "an affine stretch does no hourglass work";
+    r.until(2 * kT);
+    return r.s().energy.hourglass - before;
+  };
+  const double e1 = hourglass_energy(1.0), e13 = hourglass_energy(l1);
+  ASSERT_GT(e1, 0);
+  const double e11 = 0.5 * (l1 * l1 - 1), e22 = 0.5 * (lt * lt - 1);
+  const double expq = std::exp(m.b1 * e11 * e11 + 2 * m.b2 * e22 * e22);
+  const double gg = m.b1 * m.b1 * e11 * e11 + 2 * m.b2 * m.b2 * e22 * e22;
+  const double dev = expq * (m.b1 + 2 * gg) * l1 * l1 * l1 * l1 / m.b1;  // without the initial-stress term
+  const double geometry = 1 / (lt * lt);
+  // The kernel's ratio also holds the initial-stress term J max(sigma) / (C b1) and uses the
+  // Gershgorin bound of lambda_max(C): measured 50.3 against 47.5 (1.06); the scaling by c^2 before
+  // 25a6c6f gave 5.9.
+  EXPECT_GT(e13 / e1, 0.95 * dev * geometry) << "ratio " << e13 / e1 << ", deviatoric stiffening " << dev;
+  EXPECT_LT(e13 / e1, 1.25 * dev * geometry) << "ratio " << e13 / e1 << ", deviatoric stiffening " << dev;
 }
 
 TEST(MaterialRun, HeartTissueShellPlaneStress) {
