@@ -372,11 +372,8 @@ BatchResult shell_batch(const ShellBlock& blk, ShellBlockState& st, std::size_t 
   for (int l = 0; l < count; ++l) {
     const double len = lens[l];
     const double me = rho0 * blk.area0[b * L + l] * t0[l];
-    const double dte = dts[l];
-    if (dte < res.dt) {
-      res.dt = dte;
-      res.dt_lane = l;
-    }
+    double dte = dts[l];
+    // Mass scaling first, so that the step is already the scaled one in the cycle the mass is added.
     if (step.dt2ms != 0) {
       const double target = std::fabs(step.dt2ms);
       const double own = len / std::sqrt(std::max(c2max[l], 1e-300));
@@ -385,8 +382,13 @@ BatchResult shell_batch(const ShellBlock& blk, ShellBlockState& st, std::size_t 
         if (need > am[l] * (1 + 1e-12) || step.dt2ms > 0) {
           if (std::fabs(need - am[l]) > 1e-12 * me) res.mass_changed = true;
           am[l] = step.dt2ms > 0 ? need : std::max(need, am[l]);
+          dte = len / std::sqrt(std::max(c2max[l] * me / (me + am[l]), 1e-300));
         }
       }
+    }
+    if (dte < res.dt) {
+      res.dt = dte;
+      res.dt_lane = l;
     }
     if (!std::isfinite(de[l]) || !std::isfinite(N[0][l]) || !std::isfinite(M[0][l])) {
       res.bad_lane = l;

@@ -117,6 +117,26 @@ inline bool scale_mass(double dt_e, double mass_e, const StepInfo& s, double& ad
   return true;
 }
 
+/// The batch's stable step with mass scaling: elements whose own step is below the target first
+/// gain mass (scale_mass), then every step is taken with the scaled mass (the step grows with
+/// sqrt(rho)), so that the step is already the scaled one in the cycle the mass is added.
+inline void scaled_stable_step(const SolidBlock& blk, const StepInfo& step, const double* len, const double* c2,
+                               const double* trD, const double* v0, double rho0, double* am, int count,
+                               BatchResult& r) {
+  if (step.dt2ms != 0)
+    for (int l = 0; l < count; ++l) {
+      const double c = std::sqrt(std::max(c2[l], 0.0));
+      const double qb = trD[l] < 0 ? blk.q2 * c + blk.q1 * len[l] * (-trD[l]) : 0.0;
+      if (scale_mass(len[l] / (qb + std::sqrt(qb * qb + c * c)), rho0 * v0[l], step, am[l])) r.mass_changed = true;
+    }
+  alignas(64) double c2s[L];
+  for (int l = 0; l < L; ++l) {
+    const double me = rho0 * v0[l];
+    c2s[l] = c2[l] * me / (me + am[l]);
+  }
+  stable_step(len, c2s, trD, blk.q1, blk.q2, count, r);
+}
+
 /// Node permutations of the Flanagan-Belytschko volume-derivative formula (their Table 1).
 constexpr int kPerm[8][8] = {{0, 1, 2, 3, 4, 5, 6, 7}, {1, 2, 3, 0, 5, 6, 7, 4}, {2, 3, 0, 1, 6, 7, 4, 5},
                              {3, 0, 1, 2, 7, 4, 5, 6}, {4, 7, 6, 5, 0, 3, 2, 1}, {5, 4, 7, 6, 1, 0, 3, 2},
@@ -378,12 +398,10 @@ BatchResult hex1(const SolidBlock& blk, SolidBlockState& st, std::size_t b, cons
             Qm[mm][a] = s - 0.5 * step.dt * r;  // mid-step value, for the energy
             rate[mm][a] = r;
           }
-        // Stiffening laws: moduli follow the current wave speed.
+        // Stiffening laws: moduli follow the current wave speed without its penalty bulk part.
         const double J = vol[l] / v0[l];
-        const double vol_part = 0.5 * pb * (J * J + 1.0);
         const double dev0 = c20[l] - pb;
-        const double stiff =
-            dev0 > 0 ? std::clamp((c2[l] - vol_part) / dev0, 1.0, 1e4) : std::clamp(c2[l] / (c20[l] > 0 ? c20[l] : 1.0), 1.0, 1e4);
+        const double stiff = std::clamp((c2[l] - 0.5 * pb * (J * J + 1.0)) / (dev0 > 0 ? dev0 : 1.0), 1.0, 1e4);
         const double Vv = vol[l];
         const double a = hl[0][l], bb = hl[1][l], cc = hl[2][l];
         // Generalised hourglass forces P(Q) of the stiffness forms (linear in Q this step).
@@ -476,24 +494,9 @@ BatchResult hex1(const SolidBlock& blk, SolidBlockState& st, std::size_t b, cons
     }
     len[l] = vol[l] / (0.5 * std::sqrt(amax));
   }
-  // Mass scaling acts on c2: the step grows with sqrt(rho).
-  double* am = &st.added_mass[b * L];
-  alignas(64) double c2s[L];
-  for (int l = 0; l < L; ++l) {
-    const double me = rho0 * v0[l];
-    c2s[l] = c2[l] * me / (me + am[l]);
-  }
   BatchResult sr;
-  stable_step(len, c2s, trD, blk.q1, blk.q2, count, sr);
-  if (step.dt2ms != 0) {
-    // Recompute the elements' own steps (without scaling) to add mass where needed.
-    for (int l = 0; l < count; ++l) {
-      const double c = std::sqrt(std::max(c2[l], 0.0));
-      const double qb = trD[l] < 0 ? blk.q2 * c + blk.q1 * len[l] * (-trD[l]) : 0.0;
-      const double dte = len[l] / (qb + std::sqrt(qb * qb + c * c));
-      if (scale_mass(dte, rho0 * v0[l], step, am[l])) res.mass_changed = true;
-    }
-  }
+  scaled_stable_step(blk, step, len, c2, trD, v0, rho0, &st.added_mass[b * L], count, sr);
+  res.mass_changed = res.mass_changed || sr.mass_changed;
   res.dt = sr.dt;
   res.dt_lane = sr.dt_lane;
   double* ei = &st.eint[b * L];
@@ -691,20 +694,7 @@ BatchResult hex2(const SolidBlock& blk, SolidBlockState& st, std::size_t b, cons
     }
     len[l] = vol[l] / (0.5 * std::sqrt(amax));
   }
-  double* am = &st.added_mass[b * L];
-  alignas(64) double c2s[L];
-  for (int l = 0; l < L; ++l) {
-    const double me = rho0 * v0[l];
-    c2s[l] = c2[l] * me / (me + am[l]);
-  }
-  stable_step(len, c2s, trDbar, blk.q1, blk.q2, count, res);
-  if (step.dt2ms != 0)
-    for (int l = 0; l < count; ++l) {
-      const double c = std::sqrt(std::max(c2[l], 0.0));
-      const double qb = trDbar[l] < 0 ? blk.q2 * c + blk.q1 * len[l] * (-trDbar[l]) : 0.0;
-      if (scale_mass(len[l] / (qb + std::sqrt(qb * qb + c * c)), rho0 * v0[l], step, am[l]))
-        res.mass_changed = true;
-    }
+  scaled_stable_step(blk, step, len, c2, trDbar, v0, rho0, &st.added_mass[b * L], count, res);
   double* ei = &st.eint[b * L];
   for (int l = 0; l < count; ++l) {
     if (!std::isfinite(de[l])) {
@@ -845,20 +835,7 @@ BatchResult tet1(const SolidBlock& blk, SolidBlockState& st, std::size_t b, cons
       res.d_internal += de;
     }
   }
-  double* am = &st.added_mass[b * L];
-  alignas(64) double c2s[L];
-  for (int l = 0; l < L; ++l) {
-    const double me = rho0 * v0[l];
-    c2s[l] = c2[l] * me / (me + am[l]);
-  }
-  stable_step(len, c2s, trD, blk.q1, blk.q2, count, res);
-  if (step.dt2ms != 0)
-    for (int l = 0; l < count; ++l) {
-      const double c = std::sqrt(std::max(c2[l], 0.0));
-      const double qb = trD[l] < 0 ? blk.q2 * c + blk.q1 * len[l] * (-trD[l]) : 0.0;
-      if (scale_mass(len[l] / (qb + std::sqrt(qb * qb + c * c)), rho0 * v0[l], step, am[l]))
-        res.mass_changed = true;
-    }
+  scaled_stable_step(blk, step, len, c2, trD, v0, rho0, &st.added_mass[b * L], count, res);
   return res;
 }
 

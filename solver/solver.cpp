@@ -160,10 +160,6 @@ bool Solver::initialize() {
   s_.dt = 0;
   internal_forces();
   if (fail_.kind != StepFailure::Kind::None) return false;
-  // The kernels take an element's step before they scale its mass: evaluate once more (dt = 0
-  // changes no state) so that the first step is already the scaled one.
-  if (s_.added_mass > 0) internal_forces();
-  if (fail_.kind != StepFailure::Kind::None) return false;
   external_forces(0);
   accelerations();
   if (fail_.kind != StepFailure::Kind::None) return false;
@@ -503,9 +499,10 @@ void Solver::internal_forces() {
 /// (and, unbounded, overflow); stop instead and name the element that gained the most.
 void Solver::check_added_mass() {
   const double pct = m_.controls.end_mass_percent;
+  if (!(pct > 0)) return;
   double model_mass = 0;
   for (double v : m_.mass) model_mass += v;
-  if (!(pct > 0) || !(s_.added_mass > 0.01 * pct * model_mass)) return;
+  if (!(s_.added_mass > 0.01 * pct * model_mass)) return;
   double worst = -1;
   std::string who = "-";
   auto consider = [&](double am, double own, deck::Id id, int part, bool shell) {
