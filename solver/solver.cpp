@@ -52,6 +52,7 @@ Solver::Solver(const Model& model, int threads) : m_(model), threads_(threads) {
     v->assign(n, 0.0);
   s_.mass = m_.mass;
   s_.inertia = m_.inertia;
+  mass_before_.assign(n, 0.0);
   s_.corner_f.assign(m_.solid_corner_slots, 0.0);
   s_.shell_f.assign(m_.shell_corner_slots, 0.0);
   s_.shell_m.assign(m_.shell_corner_slots, 0.0);
@@ -531,6 +532,7 @@ void Solver::check_added_mass() {
 }
 
 void Solver::update_masses() {
+  std::copy(s_.mass.begin(), s_.mass.end(), mass_before_.begin());
   s_.mass = m_.mass;
   double added = 0;
   // Mass scaling adds nothing to rigid bodies: their mass properties are those of the model.
@@ -560,6 +562,25 @@ void Solver::update_masses() {
   for (std::size_t i = 0; i < s_.mass.size(); ++i)
     if (m_.inertia[i] > 0) s_.inertia[i] = m_.inertia[i] * s_.mass[i] / m_.mass[i];
   s_.added_mass = added;
+  // Mass added during the run keeps the node's momentum (and angular momentum), as mass picked up
+  // at rest would. Added at the node's velocity it would bring momentum of its own, in the
+  // direction the node moves: a collapsing element gains mass, the mass pushes it on, it gains
+  // more (the healthy valve's leaflet: energy ratio 1.26 at 3 ms, an element inverted at 0.6 ms
+  // whatever the step). DT2MS > 0 sets every element's mass each cycle, up and down as its step
+  // moves: there the velocity is kept (kept momentum on the way down would speed nodes up, and
+  // one-sided treatment damps waves: measured, a wave behind the front fell to 30 % of its speed).
+  // At t = 0 the initial velocities are those of the scaled mass.
+  if (s_.cycle == 0 || m_.controls.dt2ms > 0) return;
+  for (std::size_t i = 0; i < s_.mass.size(); ++i) {
+    if (!(s_.mass[i] > mass_before_[i])) continue;
+    const double r = mass_before_[i] / s_.mass[i];
+    s_.vx[i] *= r;
+    s_.vy[i] *= r;
+    s_.vz[i] *= r;
+    s_.wx[i] *= r;
+    s_.wy[i] *= r;
+    s_.wz[i] *= r;
+  }
 }
 
 void Solver::external_forces(double t) {

@@ -97,3 +97,32 @@ TEST(MassScaling, EndMassStopsTheRun) {
   // Below the limit the same deck runs.
   EXPECT_NO_THROW(st::Run(bar(10, 2, controls(1, -2.0 / c, 0, 1000))));
 }
+
+// Mass added during the run keeps each node's momentum: a free bar whose left half moves at
+// 2000 mm/s into its resting right half has no external force, so its momentum stays m0 v0 while
+// the compression lowers the steps of the elements it reaches and they gain mass (DT2MS just above
+// the resting step). Mass added at the nodes' velocity would bring its own momentum: here
+// +12 %, and in the healthy valve a collapsing leaflet element fed by it inverted at 0.6 ms.
+TEST(MassScaling, AddedMassKeepsTheMomentum) {
+  const int n = 40;
+  const double t = 15 / c, v0 = 2000;
+  st::Grid g{n, 1, 1, double(n), 1.0, 1.0};
+  std::vector<int> left;
+  for (int i = 0; i <= n / 2; ++i)
+    for (int j = 0; j <= 1; ++j)
+      for (int k = 0; k <= 1; ++k) left.push_back(g.id(i, j, k));
+  const std::string deck = controls(t, -1.01 / c) + st::elastic(1, rho, E, 0.0) +
+                           "*SECTION_SOLID\n         1         1\n*PART\nbar\n         1         1         1\n" +
+                           st::hex_mesh(g, 1) + st::node_set(1, left) +
+                           fmt::format("*INITIAL_VELOCITY\n{:10d}\n{:10.4g}\n", 1, v0) + "*END\n";
+  st::Run r(deck);
+  auto momentum = [&] {
+    double p = 0;
+    for (std::size_t i = 0; i < r.s().vx.size(); ++i) p += r.s().mass[i] * r.s().vx[i];
+    return p;
+  };
+  const double p0 = momentum(), m0 = r.s().added_mass;
+  r.until(t);
+  ASSERT_GT(r.s().added_mass, 1.5 * m0) << "the test needs mass added during the run";
+  EXPECT_NEAR(momentum(), p0, 1e-9 * std::fabs(p0));
+}
