@@ -42,10 +42,6 @@ struct StepInfo {
 /// far less than the TSSFAC margin, and it halves the cost of such shells.
 constexpr long long kShellWaveSpeedRefresh = 4;
 
-/// Stiffness hourglass forms (IHQ 6/7) follow the law's stiffening through a first-order filter of
-/// this many cycles (solid_kernel.cpp): slow against loading, fast against nothing physical.
-constexpr double kHourglassStiffeningCycles = 100;
-
 BatchResult solid_batch(const SolidBlock& blk, SolidBlockState& st, std::size_t batch, const NodeView& nv,
                         double* corner_f, const StepInfo& step);
 

@@ -385,12 +385,6 @@ BatchResult hex1(const SolidBlock& blk, SolidBlockState& st, std::size_t b, cons
       // modulus is up 5x), and hourglass modes that grow soft against a stiffened wall take over a
       // pressurised valve root (hourglass energy 43 % of the internal energy at t = 0.15 s).
       const double pb = m.penalty_bulk() / rho0;
-      // The stiffening is low-pass filtered over kHourglassStiffeningCycles: a force k(t) Q whose
-      // k follows the element's cycle-to-cycle vibration is not conservative and pumps energy into
-      // the hourglass modes (patient 1 with 11 % added mass: hourglass energy driven below zero and
-      // a blow-up at 0.14 s, whatever the step); loading stiffens over thousands of cycles.
-      double* hs = &st.hg_stiff[b * L];
-      const double af = step.cycle == 0 ? 1.0 : 1.0 / kHourglassStiffeningCycles;
 #pragma omp simd
       for (int l = 0; l < L; ++l) {
         // Local hourglass rates, integrated in the corotational frame (objective).
@@ -407,9 +401,7 @@ BatchResult hex1(const SolidBlock& blk, SolidBlockState& st, std::size_t b, cons
         // Stiffening laws: moduli follow the current wave speed without its penalty bulk part.
         const double J = vol[l] / v0[l];
         const double dev0 = c20[l] - pb;
-        const double stiff_now = std::clamp((c2[l] - 0.5 * pb * (J * J + 1.0)) / (dev0 > 0 ? dev0 : 1.0), 1.0, 1e4);
-        const double stiff = hs[l] + af * (stiff_now - hs[l]);
-        hs[l] = stiff;
+        const double stiff = std::clamp((c2[l] - 0.5 * pb * (J * J + 1.0)) / (dev0 > 0 ? dev0 : 1.0), 1.0, 1e4);
         const double Vv = vol[l];
         const double a = hl[0][l], bb = hl[1][l], cc = hl[2][l];
         // Generalised hourglass forces P(Q) of the stiffness forms (linear in Q this step).
@@ -874,7 +866,6 @@ void init_solid_state(const SolidBlock& blk, SolidBlockState& st) {
   st.ehg.assign(n, 0.0);
   const double c20 = blk.material->longitudinal_modulus() / blk.material->density();
   st.c2_0.assign(n, c20);
-  st.hg_stiff.assign(n, 1.0);
 }
 
 }  // namespace valsalva::solver

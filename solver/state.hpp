@@ -15,7 +15,6 @@ struct SolidBlockState {
   std::vector<double> hist;   ///< batches x points x nhist x kLanes
   std::vector<double> hg;     ///< batches x 12 x kLanes: integrated hourglass modes (stiffness types)
   std::vector<double> c2_0;   ///< batches x kLanes: squared wave speed at the reference state
-  std::vector<double> hg_stiff;  ///< batches x kLanes: stiffening of the hourglass moduli, filtered
   std::vector<double> added_mass;  ///< batches x kLanes: mass scaling, per element
   std::vector<double> eint;   ///< batches x kLanes: internal energy (stress work incl. bulk viscosity)
   std::vector<double> ehg;    ///< batches x kLanes: hourglass energy

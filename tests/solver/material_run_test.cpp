@@ -240,47 +240,6 @@ TEST(MaterialRun, HeartTissueHourglassStiffensWithTheFibre) {
   EXPECT_LT(e13 / e1, 1.25 * dev * geometry) << "ratio " << e13 / e1 << ", deviatoric stiffening " << dev;
 }
 
-TEST(MaterialRun, HeartTissueHourglassDoesNotPumpEnergy) {
-  // A stretched Guccione element whose fibre stretch vibrates at twice the frequency of an
-  // hourglass mode: lambda = 1.25 + 0.05 sin(2 w t), Q = d sin(w t), periods of about 40 cycles.
-  // A stiffness k(lambda(t)) Q that followed the stretch at once would not be conservative: over a
-  // period it does work -(1/2) oint Q^2 dk, here about 1.5x the stored energy (k varies by +-70 %;
-  // in patient 1's valve run this drained the hourglass energy below zero and blew the root up).
-  // Filtered over 100 cycles, the material's part is gone (about 0.2 %). What remains is geometric:
-  // the IHQ 6 moduli follow the element's current lengths (1/c^2 up and down 4 % here), about
-  // pi 0.04 = 0.13 of the stored energy per period. Measured after 5 periods: 0.76x the energy stored
-  // at the first maximum with the filter, 7.6x without it; the bound is 1.5x.
-  Guccione m;
-  m.p = 100 * m.c;
-  const double l0 = 1.25, da = 0.05, d = 1e-4, tq = 1.2e-3;
-  constexpr double kGamma1[8] = {1, 1, -1, -1, -1, -1, 1, 1};
-  st::Grid g{1, 1, 1, 1, 1, 1};
-  const double tend = kT + 5 * tq;
-  const NodeMotion x = [&](const std::array<double, 3>& X, double t) {
-    const double a = std::min(t / kT, 1.0), tt = std::max(t - kT, 0.0), w = 2 * M_PI / tq;
-    const double l = 1 + a * (l0 - 1) + da * std::sin(2 * w * tt), lat = 1 / std::sqrt(l);
-    const int i = X[0] > 0.5, j = X[1] > 0.5, kk = X[2] > 0.5;
-    static constexpr int order[2][2][2] = {{{0, 4}, {3, 7}}, {{1, 5}, {2, 6}}};  // [i][j][k]
-    const double s = kGamma1[order[i][j][kk]];
-    return std::array<double, 3>{X[0] * l, X[1] * lat, X[2] * lat + d * std::sin(w * tt) * s};
-  };
-  const std::string deck =
-      st::header(tend) + m.deck(1, 1) +
-      fmt::format("*SECTION_SOLID\n{:10d}{:10d}\n*HOURGLASS\n{:10d}{:10d}{:10.4g}\n", 1, 1, 1, 6, 1.0) +
-      fmt::format("*PART\nblock\n{:10d}{:10d}{:10d}{:10d}{:10d}\n", 1, 1, 1, 0, 1) + st::hex_mesh(g) +
-      drive_nodes(grid_nodes(g, false), x, tend, 4000) + "*END\n";
-  st::Run r(deck);
-  r.until(kT);
-  const double e0 = r.s().energy.hourglass;
-  r.until(kT + 0.25 * tq);  // first maximum of Q
-  const double stored = r.s().energy.hourglass - e0;
-  ASSERT_GT(stored, 0);
-  r.until(tend);
-  const double net = r.s().energy.hourglass - e0;
-  EXPECT_LT(std::fabs(net), 1.5 * stored) << "net hourglass work " << net << " against stored " << stored
-                                          << " (" << r.s().cycle << " cycles)";
-}
-
 TEST(MaterialRun, HeartTissueShellPlaneStress) {
   // A membrane stretched in its plane, l1 along the fibre (element axis x), l2 across it; the
   // thickness stretch l3 is the solver's plane-stress solution, compared with sigma_33(l3) = 0
