@@ -3,6 +3,7 @@
 // energy increments. Kernels never write node arrays (the driver gathers corner forces).
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 
 #include "solver/model.hpp"
@@ -41,6 +42,24 @@ struct StepInfo {
 /// this many cycles and reuse it in between: the strain changes by ~1e-5 per cycle, so c^2 moves by
 /// far less than the TSSFAC margin, and it halves the cost of such shells.
 constexpr long long kShellWaveSpeedRefresh = 4;
+
+/// Mass scaling (*CONTROL_TIMESTEP DT2MS): the element's own step dt_e (unscaled) is brought up to
+/// |DT2MS| by raising its density, since the step grows with sqrt(rho). DT2MS < 0: only elements
+/// below the target get mass, and it never decreases; DT2MS > 0: every element is set to the target.
+inline bool scale_mass(double dt_e, double mass_e, const StepInfo& s, double& added) {
+  if (s.dt2ms == 0) return false;
+  const double target = std::fabs(s.dt2ms);
+  if (s.dt2ms < 0 && dt_e >= target) return false;
+  const double need = mass_e * ((target / dt_e) * (target / dt_e) - 1.0);
+  if (s.dt2ms > 0) {
+    if (std::fabs(need - added) <= 1e-9 * mass_e) return false;
+    added = need;
+    return true;
+  }
+  if (need <= added * (1 + 1e-9)) return false;
+  added = need;
+  return true;
+}
 
 BatchResult solid_batch(const SolidBlock& blk, SolidBlockState& st, std::size_t batch, const NodeView& nv,
                         double* corner_f, const StepInfo& step);

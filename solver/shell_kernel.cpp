@@ -374,17 +374,9 @@ BatchResult shell_batch(const ShellBlock& blk, ShellBlockState& st, std::size_t 
     const double me = rho0 * blk.area0[b * L + l] * t0[l];
     double dte = dts[l];
     // Mass scaling first, so that the step is already the scaled one in the cycle the mass is added.
-    if (step.dt2ms != 0) {
-      const double target = std::fabs(step.dt2ms);
-      const double own = len / std::sqrt(std::max(c2max[l], 1e-300));
-      if ((step.dt2ms > 0 || own < target)) {
-        const double need = me * ((target / own) * (target / own) - 1.0);
-        if (need > am[l] * (1 + 1e-12) || step.dt2ms > 0) {
-          if (std::fabs(need - am[l]) > 1e-12 * me) res.mass_changed = true;
-          am[l] = step.dt2ms > 0 ? need : std::max(need, am[l]);
-          dte = len / std::sqrt(std::max(c2max[l] * me / (me + am[l]), 1e-300));
-        }
-      }
+    if (scale_mass(len / std::sqrt(std::max(c2max[l], 1e-300)), me, step, am[l])) {
+      res.mass_changed = true;
+      dte = len / std::sqrt(std::max(c2max[l] * me / (me + am[l]), 1e-300));
     }
     if (dte < res.dt) {
       res.dt = dte;

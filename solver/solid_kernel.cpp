@@ -99,24 +99,6 @@ inline int lanes_in(const SolidBlock& blk, std::size_t b) {
   return static_cast<int>(std::min<std::size_t>(L, blk.count - b * L));
 }
 
-/// Mass scaling (*CONTROL_TIMESTEP DT2MS): the element's own step dt_e (unscaled) is brought up to
-/// |DT2MS| by raising its density, since the step grows with sqrt(rho). DT2MS < 0: only elements
-/// below the target get mass, and it never decreases; DT2MS > 0: every element is set to the target.
-inline bool scale_mass(double dt_e, double mass_e, const StepInfo& s, double& added) {
-  if (s.dt2ms == 0) return false;
-  const double target = std::fabs(s.dt2ms);
-  if (s.dt2ms < 0 && dt_e >= target) return false;
-  const double need = mass_e * ((target / dt_e) * (target / dt_e) - 1.0);
-  if (s.dt2ms > 0) {
-    if (std::fabs(need - added) <= 1e-9 * mass_e) return false;
-    added = need;
-    return true;
-  }
-  if (need <= added * (1 + 1e-9)) return false;
-  added = need;
-  return true;
-}
-
 /// The batch's stable step with mass scaling: elements whose own step is below the target first
 /// gain mass (scale_mass), then every step is taken with the scaled mass (the step grows with
 /// sqrt(rho)), so that the step is already the scaled one in the cycle the mass is added.

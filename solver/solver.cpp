@@ -53,6 +53,7 @@ Solver::Solver(const Model& model, int threads) : m_(model), threads_(threads) {
   s_.mass = m_.mass;
   s_.inertia = m_.inertia;
   mass_before_.assign(n, 0.0);
+  for (double v : m_.mass) model_mass_ += v;
   s_.corner_f.assign(m_.solid_corner_slots, 0.0);
   s_.shell_f.assign(m_.shell_corner_slots, 0.0);
   s_.shell_m.assign(m_.shell_corner_slots, 0.0);
@@ -501,8 +502,7 @@ void Solver::internal_forces() {
 void Solver::check_added_mass() {
   const double pct = m_.controls.end_mass_percent;
   if (!(pct > 0)) return;
-  double model_mass = 0;
-  for (double v : m_.mass) model_mass += v;
+  const double model_mass = model_mass_;
   if (!(s_.added_mass > 0.01 * pct * model_mass)) return;
   double worst = -1;
   std::string who = "-";
@@ -532,7 +532,9 @@ void Solver::check_added_mass() {
 }
 
 void Solver::update_masses() {
-  std::copy(s_.mass.begin(), s_.mass.end(), mass_before_.begin());
+  // DT2MS > 0 and t = 0 keep the velocities (below), so they need no copy of the old masses.
+  const bool keep_momentum = s_.cycle > 0 && m_.controls.dt2ms < 0;
+  if (keep_momentum) std::copy(s_.mass.begin(), s_.mass.end(), mass_before_.begin());
   s_.mass = m_.mass;
   double added = 0;
   // Mass scaling adds nothing to rigid bodies: their mass properties are those of the model.
@@ -570,7 +572,7 @@ void Solver::update_masses() {
   // moves: there the velocity is kept (kept momentum on the way down would speed nodes up, and
   // one-sided treatment damps waves: measured, a wave behind the front fell to 30 % of its speed).
   // At t = 0 the initial velocities are those of the scaled mass.
-  if (s_.cycle == 0 || m_.controls.dt2ms > 0) return;
+  if (!keep_momentum) return;
   for (std::size_t i = 0; i < s_.mass.size(); ++i) {
     if (!(s_.mass[i] > mass_before_[i])) continue;
     const double r = mass_before_[i] / s_.mass[i];

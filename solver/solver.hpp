@@ -65,6 +65,7 @@ class Solver {
   double ext_power_prev_ = 0;  // f_ext . v at the previous step (trapezoid of the external work)
   std::vector<double> node_damping_;  // per node: part damping constant (from *DAMPING_PART_MASS)
   std::vector<double> mass_before_;  // per node: the mass before update_masses (allocated once)
+  double model_mass_ = 0;            // sum of the structural nodal masses (ENDMAS)
   std::vector<int> node_damping_part_;
   // Per-batch results, summed in a fixed order (deterministic at any thread count).
   struct BatchSlot {
