@@ -49,7 +49,7 @@ double HeartTissue::longitudinal_modulus() const {
 // Per point: Fl = F Q maps fibre-frame reference vectors to the current configuration, so
 // E = (Fl^T Fl - I)/2 is the Green strain in the fibre frame and sigma = Fl S Fl^T / J with S the
 // fibre-frame second Piola-Kirchhoff stress (F Q S Q^T F^T = Fl S Fl^T).
-template <bool kHasAxes>
+template <bool kHasAxes, bool kHourglass>
 void HeartTissue::stress_loop(SolidBatch& b) const {
   const int n = b.n;
   const double C = p_.c, b1 = p_.b1, b2 = p_.b2, b3 = p_.b3, half_p = 0.5 * p_.p;
@@ -58,6 +58,8 @@ void HeartTissue::stress_loop(SolidBatch& b) const {
   const double* Qp = b.Q;
   double* sig = b.sigma;
   double* c2 = b.c2;
+  double* hs = b.hg_stiff;
+  double* hd = b.hg_dlog;
   // Inputs and outputs of a batch never overlap; ivdep says so (GCC ignores restrict on locals and
   // would otherwise need more run-time alias checks than it is willing to emit).
 #pragma GCC ivdep
@@ -95,14 +97,40 @@ void HeartTissue::stress_loop(SolidBatch& b) const {
     const double gg = g11 * g11 + g22 * g22 + g33 * g33 + 2.0 * (g23 * g23 + g12 * g12 + g13 * g13);
     const double lc = t3::gershgorin(Cl);
     c2[i] = (half_p * (J * J + 1.0) + lc * lc * ceq * (bmax + 2.0 * gg) + J * tens) * inv_rho;
+    if constexpr (kHourglass) {
+      // s = lc^2 e^Q (1 + 2 |g|^2 / b_max): the deviatoric part of rho0 c^2 above relative to its
+      // value C b_max at F = I (without the initial-stress term), in a form with a gradient:
+      // d ln s/dE = 4 (d lc/dC) / lc + 2 g + 4 (b o g) / (b_max + 2 |g|^2), b o g = g_ij b_ij.
+      // lc, the Gershgorin bound of lambda_max(C), is the largest row sum r: d lc/dC_rr = 1,
+      // d lc/dC_rj = sign(C_rj) / 2 per symmetric component (both C_rj and C_jr move).
+      const double r0 = Cl[0] + std::fabs(Cl[3]) + std::fabs(Cl[5]);
+      const double r1 = Cl[1] + std::fabs(Cl[3]) + std::fabs(Cl[4]);
+      const double r2 = Cl[2] + std::fabs(Cl[5]) + std::fabs(Cl[4]);
+      const bool row0 = r0 >= r1 && r0 >= r2, row1 = !row0 && r1 >= r2, row2 = !row0 && !row1;
+      const double sg3 = Cl[3] >= 0 ? 0.5 : -0.5, sg4 = Cl[4] >= 0 ? 0.5 : -0.5, sg5 = Cl[5] >= 0 ? 0.5 : -0.5;
+      const double raw = lc * lc * (ceq / C) * (1.0 + 2.0 * gg / bmax);
+      const bool live = raw > 1.0 && raw < kMaxHourglassStiffening;
+      hs[i] = std::clamp(raw, 1.0, kMaxHourglassStiffening);
+      const double u = live ? 4.0 / lc : 0.0, w = live ? 4.0 / (bmax + 2.0 * gg) : 0.0, z = live ? 2.0 : 0.0;
+      const double T[6] = {(row0 ? u : 0.0) + z * g11 + w * b1 * g11,
+                           (row1 ? u : 0.0) + z * g22 + w * b2 * g22,
+                           (row2 ? u : 0.0) + z * g33 + w * b2 * g33,
+                           (row0 || row1 ? u * sg3 : 0.0) + z * g12 + w * b3 * g12,
+                           (row1 || row2 ? u * sg4 : 0.0) + z * g23 + w * b2 * g23,
+                           (row0 || row2 ? u * sg5 : 0.0) + z * g13 + w * b3 * g13};
+      double tau[6];
+      t3::push_forward(Fl, T, tau);
+      t3::store6(hd, n, i, tau);
+    }
   }
 }
 
 void HeartTissue::solid_stress(SolidBatch& b) const {
+  const bool hg = b.hg_stiff && b.hg_dlog;
   if (b.Q)
-    stress_loop<true>(b);
+    hg ? stress_loop<true, true>(b) : stress_loop<true, false>(b);
   else
-    stress_loop<false>(b);
+    hg ? stress_loop<false, true>(b) : stress_loop<false, false>(b);
 }
 
 bool HeartTissue::strain_energy(const double F[9], const double Q[9], double* W) const {

@@ -62,6 +62,7 @@ class HeartTissue final : public Material {
   /// usual b1 > b2).
   double longitudinal_modulus() const override;
   double penalty_bulk() const override { return p_.p; }
+  bool hourglass_stiffening() const override { return true; }
   bool anisotropic() const override { return true; }
   const MaterialAxes* axes() const override { return &axes_; }
   void solid_stress(SolidBatch& b) const override;
@@ -69,7 +70,7 @@ class HeartTissue final : public Material {
   const HeartTissueParams& params() const { return p_; }
 
  private:
-  template <bool kHasAxes>
+  template <bool kHasAxes, bool kHourglass>
   void stress_loop(SolidBatch& b) const;
   HeartTissueParams p_;
   MaterialAxes axes_;

@@ -20,6 +20,9 @@ struct MaterialAxes;  // materials/material_axes.hpp
 /// Most points a kernel passes in one call (a block of elements is processed in batches).
 inline constexpr int kBatch = 64;
 
+/// Upper clamp of the hourglass stiffening factor (SolidBatch::hg_stiff, or the c^2 ratio).
+inline constexpr double kMaxHourglassStiffening = 1e4;
+
 /// Solid integration points. Arrays are component-major: component c of point i is a[c * n + i],
 /// so that loops over points vectorise. Tensors: 3x3 row-major (00,01,02,10,...,22); symmetric
 /// tensors in Voigt order (xx, yy, zz, xy, yz, zx).
@@ -35,6 +38,12 @@ struct SolidBatch {
   double* hist = nullptr;    ///< history variables, history_count() x n, in/out
   double* sigma = nullptr;   ///< out: Cauchy stress, 6 x n
   double* c2 = nullptr;      ///< out: squared dilatational wave speed at the current state, n
+  /// Optional out of laws with hourglass_stiffening() (nullptr: not wanted): the factor s(E) >= 1
+  /// by which the hourglass stiffness follows the law's stiffening, n, and its gradient pushed
+  /// forward, Fl (d ln s / dE) Fl^T (xx, yy, zz, xy, yz, zx), 6 x n. With both, the hourglass
+  /// energy s(E) W0(Q) is a potential of the nodal positions (see solver/solid_kernel.cpp).
+  double* hg_stiff = nullptr;
+  double* hg_dlog = nullptr;
 };
 
 /// Shell integration points in the element's corotational frame (x, y in the mid-surface, z along
@@ -81,6 +90,10 @@ class Material {
   /// P (J^2 + 1) / 2 and does not stiffen with the deviatoric law; 0 for laws without one. The
   /// hourglass control takes its stiffening from c^2 without this part.
   virtual double penalty_bulk() const { return 0; }
+  /// True if solid_stress() fills SolidBatch::hg_stiff and hg_dlog when they are given: the
+  /// stiffness hourglass forms then scale with s(E) and add the stress that s(E) does on the mean
+  /// strain. Other laws stiffen their hourglass control with c^2 (without the penalty_bulk part).
+  virtual bool hourglass_stiffening() const { return false; }
   /// Small-strain dilatational wave speed sqrt(longitudinal_modulus() / rho0), length/time. Equals
   /// SolidBatch::c2 at F = I (square root).
   double initial_wave_speed() const;

@@ -253,6 +253,14 @@ BatchResult hex1(const SolidBlock& blk, SolidBlockState& st, std::size_t b, cons
   mb.hist = nh ? &st.hist[at(b, nh, 0)] : nullptr;
   mb.sigma = sig;
   mb.c2 = c2;
+  // Laws that stiffen their hourglass control themselves (energy-consistent form, below).
+  const bool stiffness_form = blk.hourglass == HourglassType::StiffnessFB || blk.hourglass == HourglassType::AssumedStrain;
+  const bool own_stiffening = stiffness_form && m.hourglass_stiffening();
+  alignas(64) double hs[L], hds[6][L];
+  if (own_stiffening) {
+    mb.hg_stiff = hs;
+    mb.hg_dlog = &hds[0][0];
+  }
   m.solid_stress(mb);
 
   // Bulk viscosity, stress work, corner forces.
@@ -358,6 +366,8 @@ BatchResult hex1(const SolidBlock& blk, SolidBlockState& st, std::size_t b, cons
         hl[2][l] = cc;
       }
       double* hq = &st.hg[at(b, 12, 0)];
+      alignas(64) double whg[L], gla[L], glb[L], glc[L], pvol[L];
+      double* hstored = &st.hg_stored[b * L];
       const double* c20 = &st.c2_0[b * L];
       const double E0 = 9.0 * m.bulk_modulus() * m.shear_modulus() / (3.0 * m.bulk_modulus() + m.shear_modulus());
       const double G0 = m.shear_modulus();
@@ -380,10 +390,13 @@ BatchResult hex1(const SolidBlock& blk, SolidBlockState& st, std::size_t b, cons
             Qm[mm][a] = s - 0.5 * step.dt * r;  // mid-step value, for the energy
             rate[mm][a] = r;
           }
-        // Stiffening laws: moduli follow the current wave speed without its penalty bulk part.
+        // Stiffening: the law's own s(E), or the current wave speed without its penalty bulk part.
         const double J = vol[l] / v0[l];
         const double dev0 = c20[l] - pb;
-        const double stiff = std::clamp((c2[l] - 0.5 * pb * (J * J + 1.0)) / (dev0 > 0 ? dev0 : 1.0), 1.0, 1e4);
+        const double stiff =
+            own_stiffening ? hs[l]
+                           : std::clamp((c2[l] - 0.5 * pb * (J * J + 1.0)) / (dev0 > 0 ? dev0 : 1.0), 1.0,
+                                        mat::kMaxHourglassStiffening);
         const double Vv = vol[l];
         const double a = hl[0][l], bb = hl[1][l], cc = hl[2][l];
         // Generalised hourglass forces P(Q) of the stiffness forms (linear in Q this step).
@@ -432,11 +445,59 @@ BatchResult hex1(const SolidBlock& blk, SolidBlockState& st, std::size_t b, cons
         for (int mm = 0; mm < 3; ++mm)
           for (int q4 = 0; q4 < 4; ++q4) w += Pm[mm][q4] * rate[mm][q4];
         ehg[l] = step.dt * w;
+        // A law's own stiffening makes the stored energy W_h = s(E) W0(Q) = Q . P / 2 (P is linear in
+        // Q) a potential: its gradient through the mean strain, the stress W_h / V Fl (d ln s/dE) Fl^T,
+        // is added below, so that no cycle of E and Q creates energy (k(t) Q alone does work
+        // -1/2 oint Q^2 dk). The hourglass energy is then W_h itself.
+        if (own_stiffening) {
+          double wh = 0;
+          for (int mm = 0; mm < 3; ++mm)
+            for (int q4 = 0; q4 < 4; ++q4) wh += 0.5 * Q[mm][q4] * P[mm][q4];
+          whg[l] = wh;
+          ehg[l] = wh - hstored[l];
+          hstored[l] = wh;
+          // The moduli also depend on the geometry: W_h grows with the volume (as V for IHQ 6/7, as
+          // V^(1/3) for 4/5) and IHQ 6/7 falls with the element's lengths a, b, c (|dx/dxi| ...),
+          // da/dx_k = (j1 / a) xi_k / 8. Their gradients complete the potential.
+          double dwa = 0, dwb = 0, dwc = 0, dwv = wh / (3 * Vv);
+          if (blk.hourglass == HourglassType::AssumedStrain) {
+            const double Es = blk.qm * E0 * stiff * Vv / 6, Gs = blk.qm * G0 * stiff * Vv / 3;
+            double A[3][4];
+            for (int mm = 0; mm < 3; ++mm)
+              for (int q4 = 0; q4 < 4; ++q4) A[mm][q4] = Q[mm][q4] * 0.125;
+            const double s1 = A[0][0] / bb + A[1][1] / a, s2 = A[1][1] / cc + A[2][2] / bb,
+                         s3 = A[2][2] / a + A[0][0] / cc;
+            const double na = A[0][1] * A[0][1] + A[0][2] * A[0][2] + A[0][3] * A[0][3] / 3;
+            const double nb = A[1][0] * A[1][0] + A[1][2] * A[1][2] + A[1][3] * A[1][3] / 3;
+            const double nc = A[2][0] * A[2][0] + A[2][1] * A[2][1] + A[2][3] * A[2][3] / 3;
+            dwa = -(2 * Es * na / a + Gs * (s1 * A[1][1] + s3 * A[2][2])) / (a * a);
+            dwb = -(2 * Es * nb / bb + Gs * (s1 * A[0][0] + s2 * A[2][2])) / (bb * bb);
+            dwc = -(2 * Es * nc / cc + Gs * (s2 * A[1][1] + s3 * A[0][0])) / (cc * cc);
+            dwv = wh / Vv;
+          }
+          gla[l] = 0.125 * dwa / a;
+          glb[l] = 0.125 * dwb / bb;
+          glc[l] = 0.125 * dwc / cc;
+          pvol[l] = Vv * dwv;
+        }
         // Back to the global frame.
         for (int i = 0; i < 3; ++i)
           for (int a = 0; a < 4; ++a)
             fh[i][a][l] = R[i][l] * P[0][a] + R[3 + i][l] * P[1][a] + R[6 + i][l] * P[2][a];
       }
+      if (own_stiffening)
+        for (int k = 0; k < 8; ++k) {
+#pragma omp simd
+          for (int l = 0; l < L; ++l) {
+            const double t0 = hds[0][l], t1 = hds[1][l], t2 = hds[2][l], t3 = hds[3][l], t4 = hds[4][l],
+                         t5 = hds[5][l];
+            const double bx = Bm[0][k][l], by = Bm[1][k][l], bz = Bm[2][k][l], w = whg[l], pv = pvol[l];
+            const double ga = gla[l] * kXi[k], gb = glb[l] * kEta[k], gc = glc[l] * kZeta[k];
+            Fc[0][k][l] += w * (t0 * bx + t3 * by + t5 * bz) + pv * bx + ga * J[0][l] + gb * J[1][l] + gc * J[2][l];
+            Fc[1][k][l] += w * (t3 * bx + t1 * by + t4 * bz) + pv * by + ga * J[3][l] + gb * J[4][l] + gc * J[5][l];
+            Fc[2][k][l] += w * (t5 * bx + t4 * by + t2 * bz) + pv * bz + ga * J[6][l] + gb * J[7][l] + gc * J[8][l];
+          }
+        }
     }
     for (int k = 0; k < 8; ++k) {
 #pragma omp simd
@@ -771,6 +832,8 @@ BatchResult tet1(const SolidBlock& blk, SolidBlockState& st, std::size_t b, cons
   mb.sigma = sig;
   mb.c2 = c2;
   m.solid_stress(mb);
+
+  // Bulk viscosity, stress work, corner forces.
   const double rho0 = m.density();
   const double* v0 = &blk.vol0[b * L];
   alignas(64) double trD[L], len[L];
@@ -846,6 +909,7 @@ void init_solid_state(const SolidBlock& blk, SolidBlockState& st) {
   st.added_mass.assign(n, 0.0);
   st.eint.assign(n, 0.0);
   st.ehg.assign(n, 0.0);
+  st.hg_stored.assign(n, 0.0);
   const double c20 = blk.material->longitudinal_modulus() / blk.material->density();
   st.c2_0.assign(n, c20);
 }

@@ -18,6 +18,9 @@ struct SolidBlockState {
   std::vector<double> added_mass;  ///< batches x kLanes: mass scaling, per element
   std::vector<double> eint;   ///< batches x kLanes: internal energy (stress work incl. bulk viscosity)
   std::vector<double> ehg;    ///< batches x kLanes: hourglass energy
+  /// batches x kLanes: the stored hourglass energy s(E) W0(Q) of laws with their own stiffening,
+  /// whose change is the hourglass work of a step (a potential: no cycle creates energy).
+  std::vector<double> hg_stored;
 };
 
 struct ShellBlockState {

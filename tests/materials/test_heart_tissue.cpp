@@ -160,6 +160,70 @@ TEST(HeartTissue, ShellWaveSpeedAtIdentity) {
   EXPECT_NEAR(shell(law, {1, 0, 0, 1}).c2, m / p.ro, 1e-4 * m / p.ro);
 }
 
+// The hourglass stiffening s(E) (SolidBatch::hg_stiff) and its pushed-forward log-gradient
+// (hg_dlog) that make the stiffness hourglass energy s W0(Q) a potential: d ln s along a velocity
+// gradient L (F -> (I + h L) F) must equal hg_dlog : sym(L).
+TEST(HeartTissue, HourglassStiffeningGradient) {
+  const HeartTissue law(guccione_params());
+  ASSERT_TRUE(law.hourglass_stiffening());
+  auto eval = [&](const M3& F, const double* Q, double& s, V6& tau) {
+    V6 sig{};
+    double c2 = 0;
+    SolidBatch b;
+    b.n = 1;
+    b.F = F.data();
+    b.Q = Q;
+    b.sigma = sig.data();
+    b.c2 = &c2;
+    b.hg_stiff = &s;
+    b.hg_dlog = tau.data();
+    law.solid_stress(b);
+  };
+  double s = 0;
+  V6 tau{};
+  eval(identity(), nullptr, s, tau);
+  EXPECT_EQ(s, 1.0);
+  // Along the fibre, isochoric: s = l^4 e^Q (1 + 2 |g|^2 / b1), the fibre tangent over C b1.
+  {
+    const auto p = guccione_params();
+    const double l = 1.2, lt = 1 / std::sqrt(l), e1 = 0.5 * (l * l - 1), e2 = 0.5 * (lt * lt - 1);
+    const double q = p.b1 * e1 * e1 + 2 * p.b2 * e2 * e2;
+    const double gg = p.b1 * p.b1 * e1 * e1 + 2 * p.b2 * p.b2 * e2 * e2;
+    eval(diag(l, lt, lt), nullptr, s, tau);
+    EXPECT_NEAR(s, l * l * l * l * std::exp(q) * (1 + 2 * gg / p.b1), 1e-12 * s);
+  }
+  std::mt19937 rng(11);
+  for (int k = 0; k < 6; ++k) {
+    const M3 R = random_rotation(rng);
+    // Stretched along the fibre (R e_x), so that s is above its clamp at 1.
+    const M3 F = mul(random_F(rng, 0.1), mul(mul(R, diag(1.15, 0.95, 0.92)), transpose(R)));
+    eval(F, R.data(), s, tau);
+    ASSERT_GT(s, 1.0);
+    for (int c = 0; c < 6; ++c) {
+      // Symmetric unit rate in component c.
+      static constexpr int ij[6][2] = {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {1, 2}, {0, 2}};
+      M3 L{};
+      L[3 * ij[c][0] + ij[c][1]] = 1;
+      L[3 * ij[c][1] + ij[c][0]] = 1;
+      const double h = 1e-6;
+      M3 Fp = F, Fm = F;
+      const M3 LF = mul(L, F);
+      for (int m = 0; m < 9; ++m) {
+        Fp[m] += h * LF[m];
+        Fm[m] -= h * LF[m];
+      }
+      double sp = 0, sm = 0;
+      V6 t{};
+      eval(Fp, R.data(), sp, t);
+      eval(Fm, R.data(), sm, t);
+      const double numeric = (std::log(sp) - std::log(sm)) / (2 * h);
+      const double analytic = c < 3 ? tau[c] : 2 * tau[c];
+      // Central difference, step 1e-6 on terms of order 10: truncation ~1e-11, round-off ~1e-9.
+      EXPECT_NEAR(numeric, analytic, 1e-7 * (1 + std::fabs(analytic))) << "sample " << k << " component " << c;
+    }
+  }
+}
+
 TEST(HeartTissue, ParameterErrors) {
   auto p = guccione_params();
   p.c = -1;

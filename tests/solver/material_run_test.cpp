@@ -233,11 +233,40 @@ TEST(MaterialRun, HeartTissueHourglassStiffensWithTheFibre) {
   const double gg = m.b1 * m.b1 * e11 * e11 + 2 * m.b2 * m.b2 * e22 * e22;
   const double dev = expq * (m.b1 + 2 * gg) * l1 * l1 * l1 * l1 / m.b1;  // without the initial-stress term
   const double geometry = 1 / (lt * lt);
-  // The kernel's ratio also holds the initial-stress term J max(sigma) / (C b1) and uses the
-  // Gershgorin bound of lambda_max(C): measured 50.3 against 47.5 (1.06); the scaling by c^2 before
-  // 25a6c6f gave 5.9.
-  EXPECT_GT(e13 / e1, 0.95 * dev * geometry) << "ratio " << e13 / e1 << ", deviatoric stiffening " << dev;
-  EXPECT_LT(e13 / e1, 1.25 * dev * geometry) << "ratio " << e13 / e1 << ", deviatoric stiffening " << dev;
+  // The law's own stiffening s(E) (HeartTissue::hourglass_stiffening) is exactly this fibre
+  // tangent ratio: measured 47.5017 against 47.5017. The form before (the c^2 ratio with the
+  // initial-stress term and the Gershgorin bound of lambda_max(C)) gave 50.3; the scaling by c^2
+  // before 25a6c6f gave 5.9. Tolerance 1e-4: the energy is stored, not integrated.
+  EXPECT_NEAR(e13 / e1, dev * geometry, 1e-4 * dev * geometry) << "deviatoric stiffening " << dev;
+}
+
+// IHQ 6 on a stiffening tissue, free vibration: a cantilever two one-point hexes thick, fibres
+// along it, clamped at x = 0 and set swinging by v_z = V (x/L)^2, bends mostly through hourglass
+// modes while its fibre strain stiffens the law. Nothing does work on it, so its total energy must
+// stay constant. Moduli that follow the stiffening cycle by cycle (k(t) Q) do work
+// -1/2 oint Q^2 dk each cycle; with the gradients of W_h = s(E) W0(Q, geometry) the hourglass
+// energy is a potential. Measured over 0.1 s (9 600 cycles), worst |E/E0 - 1|: 1.5 % as it is,
+// 4.4 % with the moduli following c^2 cycle by cycle (the form before); bound 2.5 %. What remains
+// is not the stiffening: with s = 1 it is 2.6 % (softer, the beam bends further).
+TEST(MaterialRun, HeartTissueHourglassDoesNotPumpEnergy) {
+  Guccione m;
+  m.p = 100 * m.c;
+  const double V = 1500, T = 0.1;
+  st::Grid h{8, 2, 2, 4, 1, 1};
+  const std::string d =
+      st::header(T, 0.8) + m.deck(1, 1) +
+      fmt::format("*SECTION_SOLID\n{:10d}{:10d}\n*HOURGLASS\n{:10d}{:10d}{:10.4g}\n", 1, 1, 1, 6, 1.0) +
+      fmt::format("*PART\nbeam\n{:10d}{:10d}{:10d}{:10d}{:10d}\n", 1, 1, 1, 0, 1) + st::hex_mesh(h) +
+      st::clamped_and_swinging(h, V) + "*END\n";
+  st::Run r(d);
+  const double e0 = r.s().energy.total();
+  double worst = 0, hg = 0;
+  r.until(T, [&] {
+    worst = std::max(worst, std::fabs(r.s().energy.total() / e0 - 1));
+    hg = std::max(hg, r.s().energy.hourglass / e0);
+  });
+  EXPECT_GT(hg, 0.1) << "the hourglass modes should carry a good part of the energy";
+  EXPECT_LT(worst, 0.025) << "worst |E/E0 - 1| over " << r.s().cycle << " cycles";
 }
 
 TEST(MaterialRun, HeartTissueShellPlaneStress) {

@@ -108,6 +108,22 @@ inline std::string curve(int id, const std::vector<std::pair<double, double>>& p
   return s;
 }
 
+/// A cantilever along x clamped at x = 0 (node set 1, *BOUNDARY_SPC_SET) and set swinging by the
+/// initial velocity v_z = V (x / L)^2: the free-vibration energy tests.
+inline std::string clamped_and_swinging(const Grid& h, double V) {
+  std::vector<int> root;
+  for (int j = 0; j <= h.ny; ++j)
+    for (int k = 0; k <= h.nz; ++k) root.push_back(h.id(0, j, k));
+  std::string iv = "*INITIAL_VELOCITY_NODE\n";
+  for (int k = 0; k <= h.nz; ++k)
+    for (int j = 0; j <= h.ny; ++j)
+      for (int i = 0; i <= h.nx; ++i) {
+        const double s = double(i) / h.nx;
+        iv += fmt::format("{:10d}{:10.4g}{:10.4g}{:10.6g}\n", h.id(i, j, k), 0.0, 0.0, V * s * s);
+      }
+  return node_set(1, root) + "*BOUNDARY_SPC_SET\n         1         0         1         1         1\n" + iv;
+}
+
 /// A Model built from deck text, and a Solver on it.
 struct Run {
   Deck deck;

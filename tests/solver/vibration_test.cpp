@@ -58,21 +58,10 @@ TEST(Vibration, UndampedEnergyIsConserved) {
 
 TEST(Vibration, UndampedHexEnergyIsConserved) {
   st::Grid h{10, 2, 2, 100, 10, 10};
-  std::vector<int> root;
-  for (int j = 0; j <= h.ny; ++j)
-    for (int k = 0; k <= h.nz; ++k) root.push_back(h.id(0, j, k));
-  std::string iv = "*INITIAL_VELOCITY_NODE\n";
-  for (int k = 0; k <= h.nz; ++k)
-    for (int j = 0; j <= h.ny; ++j)
-      for (int i = 0; i <= h.nx; ++i) {
-        const double s = double(i) / h.nx;
-        iv += fmt::format("{:10d}{:10.4g}{:10.4g}{:10.6g}\n", h.id(i, j, k), 0.0, 0.0, 100.0 * s * s);
-      }
   std::string d = st::header(0.01, 0.8) + st::elastic(1, rho, E, nu) +
                   "*SECTION_SOLID\n         1         1\n*HOURGLASS\n         1         6       1.0\n" +
                   "*PART\nbeam\n         1         1         1         0         1\n" + st::hex_mesh(h) +
-                  st::node_set(1, root) + "*BOUNDARY_SPC_SET\n         1         0         1         1         1\n" + iv +
-                  "*END\n";
+                  st::clamped_and_swinging(h, 100.0) + "*END\n";
   st::Run r(d);
   const double e0 = r.s().energy.total();
   double worst = 0;
