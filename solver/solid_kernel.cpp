@@ -436,15 +436,17 @@ BatchResult hex1(const SolidBlock& blk, SolidBlockState& st, std::size_t b, cons
               for (int q4 = 0; q4 < 4; ++q4) P[mm][q4] = k * Qx[mm][q4];
           }
         };
-        double P[3][4], Pm[3][4];
+        double P[3][4];
         generalized(Q, P);
-        generalized(Qm, Pm);
-        // Work of the (linear) hourglass stiffness over the step: P at mid step times the rate,
-        // exactly the change of its stored energy.
-        double w = 0;
-        for (int mm = 0; mm < 3; ++mm)
-          for (int q4 = 0; q4 < 4; ++q4) w += Pm[mm][q4] * rate[mm][q4];
-        ehg[l] = step.dt * w;
+        if (!own_stiffening) {
+          // Work of the (linear) hourglass stiffness over the step: P at mid step times the rate,
+          // exactly the change of its stored energy while the moduli stand still.
+          double Pm[3][4], w = 0;
+          generalized(Qm, Pm);
+          for (int mm = 0; mm < 3; ++mm)
+            for (int q4 = 0; q4 < 4; ++q4) w += Pm[mm][q4] * rate[mm][q4];
+          ehg[l] = step.dt * w;
+        }
         // A law's own stiffening makes the stored energy W_h = s(E) W0(Q) = Q . P / 2 (P is linear in
         // Q) a potential: its gradient through the mean strain, the stress W_h / V Fl (d ln s/dE) Fl^T,
         // is added below, so that no cycle of E and Q creates energy (k(t) Q alone does work
@@ -832,8 +834,6 @@ BatchResult tet1(const SolidBlock& blk, SolidBlockState& st, std::size_t b, cons
   mb.sigma = sig;
   mb.c2 = c2;
   m.solid_stress(mb);
-
-  // Bulk viscosity, stress work, corner forces.
   const double rho0 = m.density();
   const double* v0 = &blk.vol0[b * L];
   alignas(64) double trD[L], len[L];
