@@ -9,7 +9,23 @@ target_include_directories(valsalva_app PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_BIN
 target_link_libraries(valsalva_app PUBLIC valsalva_solver valsalva_valve valsalva_cdb valsalva_parser
                       CLI11::CLI11 PkgConfig::LUA fmt::fmt Threads::Threads)
 
+# The bundled data (app/data_dir.cpp): <bin>/<this>/ in an install, the source tree for a binary in this
+# build tree.
+include(GNUInstallDirs)
+cmake_path(RELATIVE_PATH CMAKE_INSTALL_FULL_DATADIR BASE_DIRECTORY ${CMAKE_INSTALL_FULL_BINDIR}
+           OUTPUT_VARIABLE VALSALVA_DATA_REL)
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/data_dir.cpp PROPERTIES COMPILE_DEFINITIONS
+  "VALSALVA_INSTALL_DATA_REL=\"${VALSALVA_DATA_REL}/valsalva\";VALSALVA_BUILD_TREE=\"${CMAKE_BINARY_DIR}\";VALSALVA_SOURCE_TREE=\"${PROJECT_SOURCE_DIR}\"")
+
 add_executable(valsalva main.cpp)
 target_link_libraries(valsalva PRIVATE valsalva_app)
 # The executable lands at build/valsalva, as the README promises.
 set_target_properties(valsalva PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# `cmake --install build --prefix P`: P/bin/valsalva and its data in P/share/valsalva (decks/ with the
+# valve waveforms, scripts/ with scripts/lib), where app/data_dir.cpp looks for them.
+install(TARGETS valsalva RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/decks ${PROJECT_SOURCE_DIR}/scripts
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/valsalva)
+install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})

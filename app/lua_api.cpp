@@ -17,6 +17,7 @@
 
 #include <fmt/format.h>
 
+#include "app/data_dir.hpp"
 #include "app/lua_internal.hpp"
 #include "version.hpp"
 
@@ -262,11 +263,7 @@ std::string exit_text(int st) {
 namespace {
 const char* const kHostKey = "valsalva.host";
 
-std::string self_exe() {
-  std::error_code ec;
-  auto p = fs::read_symlink("/proc/self/exe", ec);
-  return ec ? std::string("valsalva") : p.string();
-}
+std::string self_exe() { return app::self_exe().string(); }
 }  // namespace
 
 const HostOptions& host(lua_State* L) {
@@ -463,13 +460,12 @@ int run_script(const std::string& path, const std::vector<std::string>& args, Ho
     std::fprintf(stderr, "valsalva script: %s: no such file\n", path.c_str());
     return 2;
   }
-  // Modules next to the script first, then the ones that ship with the program: <exe>/../scripts/lib
-  // (the build tree: build/valsalva) and <exe>/../share/valsalva/scripts/lib (an install).
+  // Modules next to the script first, then the ones that ship with the program (app/data_dir.hpp:
+  // the source tree's scripts/lib for the build tree, share/valsalva/scripts/lib for an install).
   const fs::path script_dir = fs::absolute(path, ec).parent_path();
-  const fs::path exe_dir = fs::path(opt.binary.empty() ? self_exe() : opt.binary).parent_path();
-  std::vector<std::string> libs = {(script_dir / "lib").string(), script_dir.string(),
-                                   (exe_dir / ".." / "scripts" / "lib").lexically_normal().string(),
-                                   (exe_dir / ".." / "share" / "valsalva" / "scripts" / "lib").lexically_normal().string()};
+  std::vector<std::string> libs = {(script_dir / "lib").string(), script_dir.string()};
+  const fs::path data = app::data_dir(opt.binary.empty() ? app::self_exe() : fs::path(opt.binary));
+  if (!data.empty()) libs.push_back((data / "scripts" / "lib").string());
   opt.lib_paths.insert(opt.lib_paths.begin(), libs.begin(), libs.end());
   State state(opt);
   std::string err;

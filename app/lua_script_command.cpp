@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "app/commands.hpp"
+#include "app/data_dir.hpp"
 #include "app/lua_api.hpp"
 #include "app/run_support.hpp"
 
@@ -14,7 +15,8 @@ void add_script_command(CLI::App& app, Commands& cmds) {
   // options included, land in remaining() so the script can parse them itself.
   sub->prefix_command();
   sub->footer(
-      "FILE.lua [ARGS...]: the script and its arguments (passed untouched; `valsalva script FILE.lua --help`\n"
+      "FILE.lua [ARGS...]: the script (a shipped one also by name: c1_search.lua) and its arguments\n"
+      "(passed untouched; `valsalva script FILE.lua --help` "
       "shows the script's own help). Exit status: the script's, 2 on a Lua error.");
   cmds.push_back({sub, [sub] {
                     std::vector<std::string> rest = sub->remaining();
@@ -22,7 +24,7 @@ void add_script_command(CLI::App& app, Commands& cmds) {
                       std::fprintf(stderr, "valsalva script: missing FILE.lua\nusage: valsalva script FILE.lua [ARGS...]\n");
                       return 1;
                     }
-                    const std::string path = rest.front();
+                    const std::string path = bundled_input(rest.front(), "scripts");  // `script c1_search.lua`
                     rest.erase(rest.begin());
                     lua::HostOptions opt;
                     // As `valsalva run` does: the solver plus the observers the deck asks for (valve measures).

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "app/commands.hpp"
+#include "app/data_dir.hpp"
 #include "app/run_support.hpp"
 #include "parser/reader.hpp"
 
@@ -19,6 +20,11 @@ void add_run_command(CLI::App& app, Commands& cmds) {
   sub->add_flag("--quiet", opt.quiet, "no progress display or messages on the terminal");
   sub->add_flag("--valve", opt.valve, "write the valve measures even without *VALSALVA_VALVE in the deck");
   cmds.push_back({sub, [] {
+                    // A bundled deck (decks/default.k from any folder) writes its results here, not into
+                    // the installed data.
+                    const std::string given = deck_path;
+                    deck_path = bundled_input(deck_path);
+                    if (deck_path != given && opt.out_dir.empty()) opt.out_dir = ".";
                     deck::Diagnostics diag;
                     diag.set_echo(true);
                     deck::Deck d = deck::read_deck(deck_path, diag);

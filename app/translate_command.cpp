@@ -1,5 +1,6 @@
 // `valsalva translate IN.cdb -o OUT.k`: ANSYS archives to keyword decks (parser/cdb).
 #include "app/commands.hpp"
+#include "app/data_dir.hpp"
 #include "parser/cdb/command.hpp"
 
 namespace valsalva::app {
@@ -16,6 +17,7 @@ void add_translate_command(CLI::App& app, Commands& cmds) {
   auto* t = sub->add_option("--shell-thickness", thickness, "thickness of shells the archive gives none");
   sub->add_option("--segments", opt.segments, "element component whose outer faces become a *SET_SEGMENT");
   cmds.push_back({sub, [t] {
+                    opt.input = bundled_input(opt.input);
                     opt.part_by = *cdb::parse_part_by(part_by);
                     if (t->count()) opt.shell_thickness = thickness;
                     return cdb::translate_main(opt);

@@ -1,7 +1,6 @@
 // `valsalva valve deck --case NAME [-o FILE] ...`: writes the one-third aortic valve deck of a
 // thesis case (valve/deck_builder); `valsalva valve cases` lists the cases.
-#include <unistd.h>
-
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -9,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "app/commands.hpp"
+#include "app/data_dir.hpp"
 #include "parser/writer.hpp"
 #include "valve/deck_builder.hpp"
 
@@ -25,25 +25,13 @@ struct DeckArgs {
   int elform = 1, leaflet_elform = 2;
 };
 
-/// The case's waveform include: --waveforms, else a waveforms/ folder next to the deck, else
-/// decks/valve/waveforms above the current folder or above the executable.
+/// The case's waveform include: --waveforms, else a waveforms/ folder next to the deck, else the
+/// bundled decks/valve/waveforms (app/data_dir.hpp).
 fs::path find_waveforms(const DeckArgs& a, const fs::path& out_dir, const std::string& file) {
   if (!a.waveforms.empty()) return fs::path(a.waveforms) / file;
   std::vector<fs::path> places = {out_dir / "waveforms"};
+  if (const fs::path data = data_dir(); !data.empty()) places.push_back(data / "decks" / "valve" / "waveforms");
   std::error_code ec;
-  for (fs::path p = fs::absolute(fs::current_path(ec), ec); !p.empty(); p = p.parent_path()) {
-    places.push_back(p / "decks" / "valve" / "waveforms");
-    if (p == p.parent_path()) break;
-  }
-  char exe[4096];
-  const ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
-  if (n > 0) {
-    exe[n] = 0;
-    for (fs::path p = fs::path(exe).parent_path(); !p.empty(); p = p.parent_path()) {
-      places.push_back(p / "decks" / "valve" / "waveforms");
-      if (p == p.parent_path()) break;
-    }
-  }
   for (const auto& p : places)
     if (fs::exists(p / file, ec)) return p / file;
   return {};
@@ -70,15 +58,21 @@ int write_deck(const DeckArgs& a, const std::string& command) {
     const std::string file = a.case_name + "_curves.k";
     const fs::path wf = find_waveforms(a, out_dir, file);
     if (wf.empty()) {
+      const fs::path data = data_dir();
       std::fprintf(stderr,
-                   "error: cannot find the pressure curves %s (looked next to the deck and in decks/valve/waveforms "
-                   "above the current folder and the executable); give --waveforms DIR\n",
-                   file.c_str());
+                   "error: cannot find the pressure curves %s (looked in waveforms/ next to the deck and in %s); "
+                   "give --waveforms DIR\n",
+                   file.c_str(),
+                   data.empty() ? "no bundled data: none installed" : (data / "decks/valve/waveforms").c_str());
       return 2;
     }
     std::error_code ec;
+    // Relative to the deck, unless the two share nothing but the root (the installed curves).
     const fs::path rel = fs::absolute(wf).lexically_normal().lexically_relative(out_dir.lexically_normal());
-    o.waveform_include = (rel.empty() ? fs::absolute(wf) : rel).generic_string();
+    const auto depth = std::distance(out_dir.lexically_normal().relative_path().begin(),
+                                     out_dir.lexically_normal().relative_path().end());
+    const bool via_root = std::count(rel.begin(), rel.end(), fs::path("..")) >= depth;
+    o.waveform_include = (rel.empty() || via_root ? fs::absolute(wf).lexically_normal() : rel).generic_string();
 
     const valve::ValveMesh mesh = valve::build_valve_mesh(o.geometry);
     const deck::Deck d = valve::build_valve_deck(o, mesh);

@@ -92,14 +92,12 @@ TEST(Script, ArgsParserHelpAndErrors) {
 
 TEST(Script, ModulesNextToTheScriptAndShipped) {
   // The shipped modules are found at <exe>/../scripts/lib: the layout of a build folder in the tree.
-  const auto shipped = lt::fs::path(VALSALVA_BINARY).parent_path() / ".." / "scripts" / "lib" / "c1.lua";
-  if (!lt::fs::exists(shipped)) GTEST_SKIP() << "the build folder is not inside the source tree";
   lt::TempDir dir("script");
   dir.file("lib/mymod.lua", "return {answer = 42}\n");
   const std::string s = dir.file("use.lua", "print(require('mymod').answer, type(require('c1').brent))\n");
   const auto r = lt::run_cli("script " + s);
   EXPECT_EQ(r.status, 0) << r.err;
-  EXPECT_EQ(r.out, "42\tfunction\n");  // c1 comes from the scripts/lib next to the binary's tree
+  EXPECT_EQ(r.out, "42\tfunction\n");  // c1 comes from the bundled scripts/lib (the source tree's)
 }
 
 TEST(Script, InProcessRunFile) {
