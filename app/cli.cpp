@@ -9,6 +9,7 @@
 
 #include "app/check.hpp"
 #include "app/commands.hpp"
+#include "app/data_dir.hpp"
 #include "app/run_support.hpp"
 #include "parser/reader.hpp"
 #include "version.hpp"
@@ -38,7 +39,7 @@ void add_check_commands(CLI::App& app, Commands& cmds) {
   auto* check = app.add_subcommand("check", "read a deck, resolve every reference, print a summary");
   check->add_option("deck", deck_path, "keyword deck (.k)")->required();
   check->add_flag("--json", json, "print one JSON object to stdout");
-  cmds.push_back({check, [] { return cmd_check(deck_path, json); }});
+  cmds.push_back({check, [] { return cmd_check(bundled_input(deck_path), json); }});
 
   static bool markdown = false, brief = false;
   auto* keywords = app.add_subcommand("keywords", "list the supported keywords and their fields");
@@ -68,7 +69,8 @@ int run_cli(int argc, char** argv) {
   try {
     app.parse(static_cast<int>(av.size()), av.data());
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // CLI11's own codes (105, 106, ...) are all usage errors here: exit status 1, as documented.
+    return app.exit(e) == 0 ? 0 : 1;
   }
   for (const auto& c : cmds)
     if (c.sub->parsed()) return c.run();
