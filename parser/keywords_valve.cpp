@@ -21,11 +21,12 @@ void register_valve_keywords(KeywordRegistry& reg) {
                      card({R("XB", 1, Unit::None, "sector bisector direction (normal to the axis)"), R("YB", 0),
                            R("ZB", 0), I("EBELLY", 0, Unit::Id, "critical element: middle of the leaflet belly"),
                            I("EATT", 0, Unit::Id, "critical element: attachment near the sinotubular junction")}),
-                     card({R("FLO", 0.05, Unit::None, "opening starts / closure ends at FLO of the GOA swing"),
-                           R("FHI", 0.90, Unit::None, "full opening: GOA at FHI of its maximum"),
+                     card({R("FLO", 0.05, Unit::None,
+                             "opening starts / closure ends at FLO of the swing from the diastolic baseline"),
+                           R("FHI", 0.90, Unit::None, "full opening / closure starts at FHI of that swing"),
                            R("GMIN", 0.05, Unit::Area, "cm^2: a largest GOA below this is no opening (no times)")})},
            .summary = "valve measures of a run: GOA(t), ET, RVOT, RVCT, leaflet stresses "
-                      "(valve_metrics.json, goa.csv, goa.svg)"});
+                      "(valve_metrics.json, goa.csv, goa.svg, goa_systole.svg)"});
 }
 
 }  // namespace valsalva::deck

@@ -18,13 +18,6 @@ constexpr double kMmHg = 133.322e-6;  // MPa
 
 double dot3(const Point3& a, const Point3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
-/// Linear interpolation of the time at which the segment (t0, g0) -> (t1, g1) reaches `level`.
-double crossing(double t0, double g0, double t1, double g1, double level) {
-  if (g1 == g0) return t1;
-  const double f = std::clamp((level - g0) / (g1 - g0), 0.0, 1.0);
-  return t0 + f * (t1 - t0);
-}
-
 std::string json_number(double v) {
   if (!std::isfinite(v)) return "null";
   return fmt::format("{:.12g}", v);
@@ -127,81 +120,6 @@ double goa_mm2(std::span<const Point3> free_edge, const Sector& sec) {
   return sec.copies * std::fabs(polygon_area(clipped));
 }
 
-OpeningTimes opening_times(std::span<const double> t, std::span<const double> g, double f_lo, double f_hi,
-                           double min_open, double window_s) {
-  OpeningTimes r;
-  const std::size_t n = std::min(t.size(), g.size());
-  if (n == 0) return r;
-  // Plateau: largest mean of the samples within +-window/2 of each sample (two pointers).
-  {
-    std::size_t lo = 0, hi = 0;
-    double sum = 0, best = -1e300;
-    const double half = 0.5 * window_s * (1 + 1e-9);  // samples on the window's edges count
-    for (std::size_t i = 0; i < n; ++i) {
-      while (hi < n && t[hi] <= t[i] + half) sum += g[hi++];
-      while (t[lo] < t[i] - half) sum -= g[lo++];
-      best = std::max(best, sum / static_cast<double>(hi - lo));
-    }
-    r.goa_plateau = best;
-  }
-  const std::size_t imax = static_cast<std::size_t>(std::max_element(g.begin(), g.begin() + n) - g.begin());
-  r.goa_max = g[imax];
-  // Its time: the first sample on the maximum's plateau (rounding makes a flat top's samples
-  // differ in their last bits, and the largest of them is an arbitrary one).
-  std::size_t ifirst = 0;
-  while (g[ifirst] < r.goa_max * (1 - 1e-9)) ++ifirst;
-  r.t_max = t[ifirst];
-  // Regurgitant (minimum closing) area: smallest GOA from the maximum on.
-  std::size_t imin = imax;
-  for (std::size_t i = imax; i < n; ++i)
-    if (g[i] < g[imin]) imin = i;
-  r.regurgitant = g[imin];
-  r.t_regurgitant = t[imin];
-  if (!(r.goa_max > 0) || !(r.goa_max > min_open)) return r;  // never opened: no times
-
-  const double base = *std::min_element(g.begin(), g.begin() + imax + 1);
-  const double lo_open = base + f_lo * (r.goa_max - base), hi = f_hi * r.goa_max;
-  // Opening starts: last sample at or below lo_open before the maximum, then its crossing.
-  r.t_open = t[0];
-  for (std::size_t i = imax; i-- > 0;)
-    if (g[i] <= lo_open) {
-      r.t_open = crossing(t[i], g[i], t[i + 1], g[i + 1], lo_open);
-      break;
-    }
-  // Full opening: first sample at or above hi (before or at the maximum).
-  for (std::size_t i = 0; i <= imax; ++i)
-    if (g[i] >= hi) {
-      r.t_full_open = i == 0 ? t[0] : crossing(t[i - 1], g[i - 1], t[i], g[i], hi);
-      break;
-    }
-  // Closure starts: last sample at or above hi; NaN if the run ends still fully open.
-  std::size_t ic = imax;
-  for (std::size_t i = imax; i < n; ++i)
-    if (g[i] >= hi) ic = i;
-  if (ic + 1 < n) r.t_close_start = crossing(t[ic], g[ic], t[ic + 1], g[ic + 1], hi);
-  // Full closure: first sample after that at or below the closing level. Not determined while the
-  // valve is still closing at the end of the run (the smallest GOA is the last sample and the GOA
-  // fell by more than FLO of the swing over the last window: a closed valve that merely creeps
-  // has closed), nor when the swing is so small that the closing level lies above the opening one.
-  const double lo_close = r.regurgitant + f_lo * (r.goa_max - r.regurgitant);
-  bool still_closing = false;
-  if (imin + 1 == n && g[imin] > 0) {
-    std::size_t j = n - 1;
-    while (j > 0 && t[j] > t[n - 1] - window_s) --j;
-    still_closing = g[j] - g[n - 1] > f_lo * (r.goa_max - r.regurgitant);
-  }
-  const bool closed = lo_close < hi && !still_closing;
-  for (std::size_t i = ic + 1; closed && i < n; ++i)
-    if (g[i] <= lo_close) {
-      r.t_closed = crossing(t[i - 1], g[i - 1], t[i], g[i], lo_close);
-      break;
-    }
-  r.et = r.t_closed - r.t_open;
-  r.rvot = r.t_full_open - r.t_open;
-  r.rvct = r.t_closed - r.t_close_start;
-  return r;
-}
-
 std::array<double, 3> principal_stresses(const double s[6]) {
   const double xx = s[0], yy = s[1], zz = s[2], xy = s[3], yz = s[4], zx = s[5];
   const double p1 = xy * xy + yz * yz + zx * zx;
@@ -248,11 +166,15 @@ std::string metrics_json(const ValveMetrics& m) {
   j += fmt::format("  \"goa_plateau_cm2\": {},\n", json_number(o.goa_plateau));
   j += fmt::format("  \"regurgitant_area_cm2\": {},\n  \"t_regurgitant_s\": {},\n", json_number(o.regurgitant),
                    json_number(o.t_regurgitant));
+  j += fmt::format("  \"baseline_cm2\": {},\n  \"baseline_plateau\": \"{}\",\n", json_number(o.baseline),
+                   o.baseline_after_closure ? "post-closure" : "pre-opening");
   j += fmt::format("  \"et_ms\": {},\n  \"rvot_ms\": {},\n  \"rvct_ms\": {},\n", json_number(ms(o.et)),
                    json_number(ms(o.rvot)), json_number(ms(o.rvct)));
   j += fmt::format(
-      "  \"events_s\": {{\"opening_starts\": {}, \"full_opening\": {}, \"closure_starts\": {}, \"full_closure\": {}}},\n",
-      json_number(o.t_open), json_number(o.t_full_open), json_number(o.t_close_start), json_number(o.t_closed));
+      "  \"events_s\": {{\"opening_starts\": {}, \"full_opening\": {}, \"closure_starts\": {}, \"full_closure\": {}, "
+      "\"goa_rise\": {}, \"gradient_positive\": {}}},\n",
+      json_number(o.t_open), json_number(o.t_full_open), json_number(o.t_close_start), json_number(o.t_closed),
+      json_number(o.t_goa_rise), json_number(o.t_gradient_positive));
   j += fmt::format("  \"thresholds\": {{\"f_lo\": {}, \"f_hi\": {}, \"min_open_cm2\": {}}},\n", json_number(m.f_lo),
                    json_number(m.f_hi), json_number(m.min_open));
   j += "  \"stress\": {\n";
@@ -278,10 +200,73 @@ std::string goa_csv(std::span<const double> t, std::span<const double> g) {
   return s;
 }
 
+namespace {
+
+/// The plot area of the valve SVGs: 760 x 420, margins for a left and a right axis.
+struct Frame {
+  double W = 760, H = 420, L = 70, R = 70, T = 40, B = 50;
+  double pw() const { return W - L - R; }
+  double ph() const { return H - T - B; }
+};
+
+/// SVG header, white background, title and the plot area's box.
+std::string svg_open(const Frame& f, const std::string& title) {
+  std::string s = fmt::format(
+      "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0}\" height=\"{1}\" viewBox=\"0 0 {0} {1}\" "
+      "font-family=\"sans-serif\" font-size=\"12\">\n",
+      f.W, f.H);
+  s += fmt::format("<rect x=\"0\" y=\"0\" width=\"{}\" height=\"{}\" fill=\"white\"/>\n", f.W, f.H);
+  s += fmt::format("<text x=\"{}\" y=\"22\" text-anchor=\"middle\" font-size=\"14\">{}</text>\n", f.W / 2,
+                   xml_escape(title));
+  s += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"black\"/>\n", f.L, f.T,
+                   f.pw(), f.ph());
+  return s;
+}
+
+/// Ticks of the horizontal axis from x0 to x1 (about n of them) and its label.
+std::string x_axis(const Frame& f, double x0, double x1, int n, const std::string& label) {
+  std::string s;
+  const double step = tick_step(x1 - x0, n), ph = f.ph();
+  for (double x = std::ceil(x0 / step) * step; x <= x1 + 1e-9 * step; x += step)
+    s += fmt::format(
+        "<line x1=\"{0:.1f}\" y1=\"{1}\" x2=\"{0:.1f}\" y2=\"{2}\" stroke=\"black\"/>"
+        "<text x=\"{0:.1f}\" y=\"{3}\" text-anchor=\"middle\">{4:g}</text>\n",
+        f.L + f.pw() * (x - x0) / (x1 - x0), f.T + ph, f.T + ph + 5, f.T + ph + 18, std::round(x / step) * step);
+  s += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n", f.L + f.pw() / 2, f.H - 12, label);
+  return s;
+}
+
+/// Ticks of the left axis from 0 to y1 in steps of `step`, in `colour`, and its label.
+std::string left_axis(const Frame& f, double y1, double step, const char* colour, const std::string& label) {
+  std::string s;
+  for (double v = 0; v <= y1 + 1e-12; v += step) {
+    const double y = f.T + f.ph() * (1 - v / y1);
+    s += fmt::format(
+        "<line x1=\"{0}\" y1=\"{1:.1f}\" x2=\"{2}\" y2=\"{1:.1f}\" stroke=\"{6}\"/>"
+        "<text x=\"{3}\" y=\"{4:.1f}\" text-anchor=\"end\" fill=\"{6}\">{5:g}</text>\n",
+        f.L - 5, y, f.L, f.L - 8, y + 4, v, colour);
+  }
+  s += fmt::format(
+      "<text x=\"18\" y=\"{0}\" text-anchor=\"middle\" fill=\"{1}\" transform=\"rotate(-90 18 {0})\">{2}</text>\n",
+      f.T + f.ph() / 2, colour, label);
+  return s;
+}
+
+/// A legend entry (line sample and label) in row k of the top-left corner.
+std::string legend(const Frame& f, int k, const char* colour, double width, const std::string& label) {
+  return fmt::format(
+      "<line x1=\"{0}\" y1=\"{1}\" x2=\"{2}\" y2=\"{1}\" stroke=\"{3}\" stroke-width=\"{4}\"/>"
+      "<text x=\"{5}\" y=\"{6}\">{7}</text>\n",
+      f.L + 10, f.T + 14 + 16 * k, f.L + 34, colour, width, f.L + 40, f.T + 18 + 16 * k, xml_escape(label));
+}
+
+}  // namespace
+
 std::string goa_svg(std::span<const double> t, std::span<const double> g, const std::vector<Trace>& pressures,
                     const std::string& title, const OpeningTimes& times) {
-  const double W = 760, H = 420, L = 70, R = 70, T = 40, B = 50;
-  const double pw = W - L - R, ph = H - T - B;
+  const Frame f;
+  const double W = f.W, L = f.L, T = f.T, pw = f.pw(), ph = f.ph();
   const std::size_t n = std::min(t.size(), g.size());
   // The time axis spans the samples (a short run is not squeezed into the whole beat).
   double t0 = n ? t[0] : 0, t1 = n ? t[n - 1] : 0;
@@ -306,37 +291,13 @@ std::string goa_svg(std::span<const double> t, std::span<const double> g, const 
   auto YG = [&](double v) { return T + ph * (1 - v / gmax); };
   auto YP = [&](double v) { return T + ph * (1 - v / pmax); };
 
-  std::string s = fmt::format(
-      "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0}\" height=\"{1}\" viewBox=\"0 0 {0} {1}\" "
-      "font-family=\"sans-serif\" font-size=\"12\">\n",
-      W, H);
-  s += fmt::format("<rect x=\"0\" y=\"0\" width=\"{}\" height=\"{}\" fill=\"white\"/>\n", W, H);
-  s += fmt::format("<text x=\"{}\" y=\"22\" text-anchor=\"middle\" font-size=\"14\">{}</text>\n", W / 2,
-                   xml_escape(title));
-  s += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"black\"/>\n", L, T, pw, ph);
-  // Axes and ticks.
-  const double tstep = tick_step(t1 - t0, 8);
-  for (double tt = std::ceil(t0 / tstep) * tstep; tt <= t1 + 1e-12; tt += tstep)
-    s += fmt::format(
-        "<line x1=\"{0:.1f}\" y1=\"{1}\" x2=\"{0:.1f}\" y2=\"{2}\" stroke=\"black\"/>"
-        "<text x=\"{0:.1f}\" y=\"{3}\" text-anchor=\"middle\">{4:g}</text>\n",
-        X(tt), T + ph, T + ph + 5, T + ph + 18, std::round(tt / tstep) * tstep);
-  for (double v = 0; v <= gmax + 1e-12; v += gstep)
-    s += fmt::format(
-        "<line x1=\"{0}\" y1=\"{1:.1f}\" x2=\"{2}\" y2=\"{1:.1f}\" stroke=\"#2060c0\"/>"
-        "<text x=\"{3}\" y=\"{4:.1f}\" text-anchor=\"end\" fill=\"#2060c0\">{5:g}</text>\n",
-        L - 5, YG(v), L, L - 8, YG(v) + 4, v);
+  std::string s = svg_open(f, title) + x_axis(f, t0, t1, 8, "time (s)") +
+                  left_axis(f, gmax, gstep, "#2060c0", "GOA (cm&#178;)");
   for (double v = 0; v <= pmax + 1e-12; v += pstep)
     s += fmt::format(
         "<line x1=\"{0}\" y1=\"{1:.1f}\" x2=\"{2}\" y2=\"{1:.1f}\" stroke=\"black\"/>"
         "<text x=\"{3}\" y=\"{4:.1f}\" text-anchor=\"start\">{5:g}</text>\n",
         L + pw, YP(v), L + pw + 5, L + pw + 8, YP(v) + 4, v);
-  s += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">time (s)</text>\n", L + pw / 2, H - 12);
-  s += fmt::format(
-      "<text x=\"18\" y=\"{0}\" text-anchor=\"middle\" fill=\"#2060c0\" transform=\"rotate(-90 18 {0})\">GOA "
-      "(cm&#178;)</text>\n",
-      T + ph / 2);
   s += fmt::format(
       "<text x=\"{0}\" y=\"{1}\" text-anchor=\"middle\" transform=\"rotate(90 {0} {1})\">pressure (mmHg)</text>\n",
       W - 18, T + ph / 2);
@@ -348,19 +309,13 @@ std::string goa_svg(std::span<const double> t, std::span<const double> g, const 
     for (std::size_t i = 0; i < p.t.size(); ++i)
       if (p.t[i] >= t0 && p.t[i] <= t1) pts += fmt::format("{:.1f},{:.1f} ", X(p.t[i]), YP(p.value[i] / kMmHg));
     s += fmt::format("<polyline fill=\"none\" stroke=\"{}\" stroke-width=\"1.2\" points=\"{}\"/>\n", colours[k % 3], pts);
-    s += fmt::format(
-        "<line x1=\"{0}\" y1=\"{1}\" x2=\"{2}\" y2=\"{1}\" stroke=\"{3}\" stroke-width=\"1.2\"/>"
-        "<text x=\"{4}\" y=\"{5}\">{6}</text>\n",
-        L + 10, T + 14 + 16 * (k + 1), L + 34, colours[k % 3], L + 40, T + 18 + 16 * (k + 1), xml_escape(p.label));
+    s += legend(f, static_cast<int>(k) + 1, colours[k % 3], 1.2, p.label);
   }
   std::string pts;
   for (std::size_t i = 0; i < n; ++i)
     if (std::isfinite(g[i])) pts += fmt::format("{:.1f},{:.1f} ", X(t[i]), YG(g[i]));
   s += fmt::format("<polyline fill=\"none\" stroke=\"#2060c0\" stroke-width=\"2.5\" points=\"{}\"/>\n", pts);
-  s += fmt::format(
-      "<line x1=\"{0}\" y1=\"{1}\" x2=\"{2}\" y2=\"{1}\" stroke=\"#2060c0\" stroke-width=\"2.5\"/>"
-      "<text x=\"{3}\" y=\"{4}\">GOA</text>\n",
-      L + 10, T + 14, L + 34, L + 40, T + 18);
+  s += legend(f, 0, "#2060c0", 2.5, "GOA");
   if (std::isfinite(times.t_max) && std::isfinite(times.goa_max))
     s += fmt::format(
         "<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"4\" fill=\"#2060c0\"/>"
@@ -368,6 +323,39 @@ std::string goa_svg(std::span<const double> t, std::span<const double> g, const 
         X(times.t_max), YG(times.goa_max), X(times.t_max) + 8, YG(times.goa_max) - 6, times.goa_max, times.t_max);
   s += "</svg>\n";
   return s;
+}
+
+std::string goa_systole_svg(std::span<const double> t, std::span<const double> g, const std::string& title,
+                            const OpeningTimes& times) {
+  const Frame f;
+  // 10 % of systole either side, so that the rise from the baseline and the closure show.
+  const double x0 = -10, x1 = 120, y1 = 110;
+  auto X = [&](double p) { return f.L + f.pw() * (p - x0) / (x1 - x0); };
+  auto Y = [&](double p) { return f.T + f.ph() * (1 - std::clamp(p, 0.0, y1) / y1); };
+  std::string s = svg_open(f, title) +
+                  x_axis(f, x0, x1, 13, "time (% of systole: opening starts 0, full closure 100)") +
+                  left_axis(f, y1, 10, "#2060c0", "GOA (% of its maximum)");
+  const double ts = times.t_open, et = times.et, gm = times.goa_max;
+  if (!(et > 0) || !(gm > 0)) {
+    s += fmt::format(
+        "<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">systole not complete: opening starts {:.4g} s, full "
+        "closure {:.4g} s</text>\n",
+        f.L + f.pw() / 2, f.T + f.ph() / 2, ts, times.t_closed);
+    return s + "</svg>\n";
+  }
+  for (double p : {0.0, 100.0})
+    s += fmt::format(
+        "<line x1=\"{0:.1f}\" y1=\"{1}\" x2=\"{0:.1f}\" y2=\"{2}\" stroke=\"#a0a0a0\" stroke-dasharray=\"4 3\"/>\n",
+        X(p), f.T, f.T + f.ph());
+  std::string pts;
+  const std::size_t n = std::min(t.size(), g.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    const double p = 100 * (t[i] - ts) / et;
+    if (std::isfinite(g[i]) && p >= x0 && p <= x1) pts += fmt::format("{:.1f},{:.1f} ", X(p), Y(100 * g[i] / gm));
+  }
+  s += fmt::format("<polyline fill=\"none\" stroke=\"#2060c0\" stroke-width=\"2.5\" points=\"{}\"/>\n", pts);
+  s += legend(f, 0, "#2060c0", 2.5, fmt::format("Valsalva (ET {:.0f} ms, max {:.3g} cm²)", 1e3 * et, gm));
+  return s + "</svg>\n";
 }
 
 void write_file_atomic(const std::string& path, const std::string& text) {

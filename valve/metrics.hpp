@@ -1,18 +1,19 @@
 // Clinical measures of a valve run as plain functions of plain arrays (the monitor and, later, Lua
-// use them): geometric orifice area from the free edge, opening and closing times from GOA(t),
-// principal and von Mises stresses, and the texts of valve_metrics.json, goa.csv and goa.svg.
+// use them): geometric orifice area from the free edge (the events of GOA(t): events.hpp),
+// principal and von Mises stresses, and the texts of valve_metrics.json, goa.csv, goa.svg and
+// goa_systole.svg.
 #pragma once
 
 #include <array>
 #include <cstdint>
-#include <limits>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "valve/events.hpp"
+
 namespace valsalva::valve {
 
-inline constexpr double kNoValue = std::numeric_limits<double>::quiet_NaN();
 using Point2 = std::array<double, 2>;
 using Point3 = std::array<double, 3>;
 
@@ -40,35 +41,6 @@ std::vector<Point2> to_sector(std::span<const Point3> points, const Sector& sect
 /// (commissure to commissure) -> axis point|, the polygon first clipped to the sector. A free
 /// edge lying on the two cut planes encloses nothing.
 double goa_mm2(std::span<const Point3> free_edge, const Sector& sector);
-
-/// Opening and closing of the valve from a GOA history (thesis Table 4.2 definitions), with the
-/// threshold crossings interpolated linearly between samples. Times in s, areas as given.
-///  - maximum opening: the largest GOA (first time it is reached);
-///  - opening starts: last upward crossing, before the maximum, of base + f_lo (max - base), base =
-///    the smallest GOA before the maximum;
-///  - full opening: first crossing of f_hi max before the maximum;
-///  - closure starts: last time after the maximum that GOA >= f_hi max;
-///  - regurgitant area: the smallest GOA after the maximum (the minimum closing area; if the run
-///    ends before closure, the smallest so far), and the first time it is reached;
-///  - full closure: first crossing, after closure starts, of reg + f_lo (max - reg);
-///  - ET = full closure - opening starts, RVOT = full opening - opening starts,
-///    RVCT = full closure - closure starts.
-/// The valve counts as opened only if the largest GOA exceeds `min_open` (same unit as GOA): the
-/// closed leaflet's free edge flickers on the planes, and that is not an opening.
-/// Quantities that cannot be determined (never opened, not yet closed) are NaN.
-struct OpeningTimes {
-  double goa_max = kNoValue, t_max = kNoValue;
-  /// The largest centred moving average of GOA over `window_s` (default 20 ms): the opening's
-  /// plateau without the leaflet's flutter. An undamped dry leaflet rings on its plateau by about
-  /// +-1 %, and the largest single sample rides on that ringing; searches that invert GOA (C1)
-  /// use this value, which changes smoothly with the parameters.
-  double goa_plateau = kNoValue;
-  double t_open = kNoValue, t_full_open = kNoValue, t_close_start = kNoValue, t_closed = kNoValue;
-  double regurgitant = kNoValue, t_regurgitant = kNoValue;
-  double et = kNoValue, rvot = kNoValue, rvct = kNoValue;
-};
-OpeningTimes opening_times(std::span<const double> t, std::span<const double> goa, double f_lo = 0.05,
-                           double f_hi = 0.90, double min_open = 0, double window_s = 0.02);
 
 /// Principal stresses, largest first, of a symmetric tensor given as (xx, yy, zz, xy, yz, zx).
 std::array<double, 3> principal_stresses(const double s[6]);
@@ -119,6 +91,12 @@ struct Trace {
 /// goa.svg: GOA(t) (left axis, cm^2) over the pressures (right axis, mmHg); self-contained SVG.
 std::string goa_svg(std::span<const double> t, std::span<const double> goa_cm2, const std::vector<Trace>& pressures,
                     const std::string& title, const OpeningTimes& times);
+
+/// goa_systole.svg: GOA as a percentage of its maximum against time as a percentage of systole
+/// (0 % opening starts, 100 % full closure), as thesis Fig. 4.6 plots the in-vitro camera's
+/// curve; a note in place of the curve while ET is not known.
+std::string goa_systole_svg(std::span<const double> t, std::span<const double> goa_cm2, const std::string& title,
+                            const OpeningTimes& times);
 
 /// Writes `text` to `path` through `path.tmp` and a rename, so that readers never see a partial
 /// file. Throws std::runtime_error naming the path.

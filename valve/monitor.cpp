@@ -109,7 +109,9 @@ std::string monitor_spec(const deck::Deck& d, bool force, MonitorSpec& out) {
     const deck::Curve* c = d.curve(lc);
     if (!c) return err(fmt::format("{} {}: no *DEFINE_CURVE with this id", f, lc));
     deck::Curve copy = *c;
-    copy.title = std::string(f) == "LCLV" ? "LV pressure" : "aortic pressure";
+    const bool lv = std::string(f) == "LCLV";
+    copy.title = lv ? "LV pressure" : "aortic pressure";
+    (lv ? out.lv_curve : out.ao_curve) = static_cast<int>(out.pressures.size());
     out.pressures.push_back(std::move(copy));
   }
   return "";
@@ -279,11 +281,17 @@ void ValveMonitor::compute(const solver::RunResult& result, bool complete) {
   mt.end_time = s.t.empty() ? kNoValue : s.t.back();
   mt.complete = complete;
   // GOA history without unmeasured samples.
-  std::vector<double> tt, gg;
+  // With both pressure curves, the gradient LVP - AP at the samples checks the opening.
+  std::vector<double> tt, gg, grad;
+  const bool check = spec_.lv_curve >= 0 && spec_.ao_curve >= 0;
   for (std::size_t i = 0; i < s.t.size(); ++i)
-    if (std::isfinite(s.goa[i])) tt.push_back(s.t[i]), gg.push_back(s.goa[i]);
+    if (std::isfinite(s.goa[i])) {
+      tt.push_back(s.t[i]), gg.push_back(s.goa[i]);
+      if (check)
+        grad.push_back(spec_.pressures[spec_.lv_curve].eval(s.t[i]) - spec_.pressures[spec_.ao_curve].eval(s.t[i]));
+    }
   mt.min_open = spec_.min_open;
-  mt.times = opening_times(tt, gg, spec_.f_lo, spec_.f_hi, spec_.min_open);
+  mt.times = opening_times(tt, gg, spec_.f_lo, spec_.f_hi, spec_.min_open, 0.02, grad);
   auto nearest = [&](double time) -> std::ptrdiff_t {
     if (!std::isfinite(time) || s.t.empty()) return -1;
     std::size_t best = 0;
@@ -352,6 +360,7 @@ void ValveMonitor::write_files() {
     const fs::path d(s.dir);
     write_file_atomic((d / "goa.csv").string(), goa_csv(s.t, s.goa));
     write_file_atomic((d / "goa.svg").string(), goa_svg(s.t, s.goa, traces, spec_.title, mt.times));
+    write_file_atomic((d / "goa_systole.svg").string(), goa_systole_svg(s.t, s.goa, spec_.title, mt.times));
     write_file_atomic((d / "valve_metrics.json").string(), metrics_json(mt));
   } catch (const std::exception& e) {
     s.write_failed = true;

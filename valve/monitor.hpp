@@ -1,5 +1,6 @@
 // The valve monitor: a run observer that samples GOA(t) and the leaflet stresses during a run and
-// writes valve_metrics.json, goa.csv and goa.svg into the run's folder (kept valid while it runs).
+// writes valve_metrics.json, goa.csv, goa.svg and goa_systole.svg into the run's folder (kept
+// valid while it runs).
 #pragma once
 
 #include <memory>
@@ -22,6 +23,7 @@ struct MonitorSpec {
   double f_lo = 0.05, f_hi = 0.90;
   double min_open = 0.05;           ///< cm^2: a smaller largest GOA is not an opening
   std::vector<deck::Curve> pressures;  ///< LV and aortic pressure curves, for the plot (titles = labels)
+  int lv_curve = -1, ao_curve = -1;    ///< their places in `pressures` (-1: not given); both: the gradient check
   std::string title;
 };
 

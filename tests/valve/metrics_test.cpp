@@ -140,16 +140,21 @@ TEST(ValveMetrics, OpeningTimesOfATrapezoid) {
   const auto r = opening_times(t, g, 0.05, 0.90);
   EXPECT_NEAR(r.goa_max, 4.0, 1e-12);
   EXPECT_NEAR(r.t_max, 0.15, 1e-9);
-  EXPECT_NEAR(r.t_open, 0.1 + 0.05 * 0.05, 1e-9);
-  EXPECT_NEAR(r.t_full_open, 0.1 + 0.9 * 0.05, 1e-9);
-  EXPECT_NEAR(r.t_close_start, 0.40 + (0.4 / 3.5) * 0.06, 1e-9);
-  const double lo = 0.5 + 0.05 * 3.5;
+  // One baseline for both sides, the post-closure plateau (0.5): levels 0.675 and 3.65 cm^2.
+  EXPECT_TRUE(r.baseline_after_closure);
+  EXPECT_NEAR(r.baseline, 0.5, 1e-12);
+  const double lo = 0.5 + 0.05 * 3.5, hi = 0.5 + 0.9 * 3.5;
+  EXPECT_NEAR(r.t_open, 0.1 + lo / 4 * 0.05, 1e-9);
+  EXPECT_NEAR(r.t_full_open, 0.1 + hi / 4 * 0.05, 1e-9);
+  EXPECT_NEAR(r.t_close_start, 0.40 + (4 - hi) / 3.5 * 0.06, 1e-9);
   EXPECT_NEAR(r.t_closed, 0.40 + (4 - lo) / 3.5 * 0.06, 1e-9);
   EXPECT_NEAR(r.regurgitant, 0.5, 1e-12);
   EXPECT_NEAR(r.t_regurgitant, 0.46, 1e-9);
   EXPECT_NEAR(r.et, r.t_closed - r.t_open, 1e-12);
-  EXPECT_NEAR(r.rvot, 0.9 * 0.05 - 0.05 * 0.05, 1e-9);
+  EXPECT_NEAR(r.rvot, (hi - lo) / 4 * 0.05, 1e-9);
   EXPECT_NEAR(r.rvct, r.t_closed - r.t_close_start, 1e-12);
+  EXPECT_TRUE(std::isnan(r.t_gradient_positive));  // no gradient given
+  EXPECT_EQ(r.t_goa_rise, r.t_open);
 }
 
 // The plateau is the largest 20 ms moving average: on the trapezoid above (flat top 4 from 150 to
@@ -280,8 +285,13 @@ TEST(ValveMetrics, FilesParseBack) {
   EXPECT_NEAR(j["goa_max_cm2"].number, 2.25, 1e-9);
   EXPECT_NEAR(j["t_goa_max_s"].number, 0.2, 1e-9);
   EXPECT_NEAR(j["regurgitant_area_cm2"].number, 0.125, 1e-9);
-  // Opening starts at 0.0075 s (5 % of 2.25 on the first ramp), closure ends at 0.295 s.
-  EXPECT_NEAR(j["et_ms"].number, 287.5, 1e-6);
+  // Baseline 0.125 (the post-closure plateau): opening starts at 0.125 + 5 % of 2.125 on the first
+  // ramp (0.0154167 s), closure ends at 0.295 s.
+  EXPECT_NEAR(j["baseline_cm2"].number, 0.125, 1e-12);
+  EXPECT_EQ(j["baseline_plateau"].string, "post-closure");
+  EXPECT_NEAR(j["et_ms"].number, 295 - 100 * (0.125 + 0.05 * 2.125) / 1.5, 1e-6);
+  EXPECT_TRUE(j["events_s"]["gradient_positive"].is_null());
+  EXPECT_NEAR(j["events_s"]["goa_rise"].number, j["events_s"]["opening_starts"].number, 1e-15);
   EXPECT_FALSE(j["rvot_ms"].is_null());
   EXPECT_TRUE(j["events_s"]["full_closure"].number > 0.29);
   EXPECT_TRUE(j.has("rvct_ms"));
@@ -306,6 +316,10 @@ TEST(ValveMetrics, FilesParseBack) {
   EXPECT_NE(svg.find("<polyline"), std::string::npos);
   EXPECT_NE(svg.find("case &lt;A &amp; B&gt;"), std::string::npos);
   EXPECT_FALSE(valvetest::well_formed_xml("<svg><g></svg>", nullptr));  // the checker can fail
+  const std::string sys = goa_systole_svg(t, g, "case <A & B>", m.times);
+  EXPECT_TRUE(valvetest::well_formed_xml(sys, &why)) << why;
+  EXPECT_NE(sys.find("<polyline"), std::string::npos);
+  EXPECT_NE(goa_systole_svg(t, g, "x", OpeningTimes{}).find("systole not complete"), std::string::npos);
   // Atomic replacement of an existing file.
   write_file_atomic(dir.file("goa.csv"), "time_s,goa_cm2\n");
   EXPECT_EQ(valvetest::read_text(dir.file("goa.csv")), "time_s,goa_cm2\n");

@@ -22,13 +22,15 @@ constexpr double kPi = 3.14159265358979323846;
 const double kR0 = 10, kA = kR0 * 0.5, kB = kR0 * std::sqrt(3.0) / 2;  // commissures at +-60 degrees
 
 /// Displacement of the middle free-edge node along x (mm): 0, up to 4 between 1 and 3 ms, held to
-/// 6 ms, down to 0.4 at 8 ms, held.
+/// 30 ms, down to 0.4 at 50 ms, held (the post-closure plateau spans more than the 20 ms the
+/// baseline needs; the closing crossings lie 1 and 2 ms from the corners, 2 and 4 samples, so that
+/// the interpolation between samples never spans a corner).
 double x_of(double t) {
   const double ms = t * 1e3;
   if (ms <= 1) return 0;
   if (ms <= 3) return 4 * (ms - 1) / 2;
-  if (ms <= 6) return 4;
-  if (ms <= 8) return 4 - 3.6 * (ms - 6) / 2;
+  if (ms <= 30) return 4;
+  if (ms <= 50) return 4 - 3.6 * (ms - 30) / 20;
   return 0.4;
 }
 /// GOA of the polygon axis -> (kA, kB) -> (x, 0) -> (kA, -kB) -> axis, times 3, in cm^2.
@@ -38,7 +40,7 @@ double goa_of(double x) { return 3 * kB * x / 100; }
 /// middle free-edge node (moved rigidly along x). `valve` is the *VALSALVA_VALVE block.
 std::string deck_text(const std::string& valve, const std::string& set_title = "edge") {
   std::ostringstream s;
-  s << "*KEYWORD\n*TITLE\nvalve monitor test\n*CONTROL_TERMINATION\n     0.010\n*CONTROL_TIMESTEP\n"
+  s << "*KEYWORD\n*TITLE\nvalve monitor test\n*CONTROL_TERMINATION\n     0.080\n*CONTROL_TIMESTEP\n"
     << "                 0.5\n*MAT_ELASTIC\n         1   1.0e-09       1.0       0.3\n*SECTION_SOLID\n"
     << "         1         2\n*PART\nleaflet\n         1         1         1\n*NODE\n";
   const double corner[3][2] = {{kA, kB}, {0, 0}, {kA, -kB}};
@@ -65,7 +67,7 @@ std::string deck_text(const std::string& valve, const std::string& set_title = "
   s << "\n*BOUNDARY_SPC_SET\n        11         0         1         1         1\n";
   s << "*BOUNDARY_PRESCRIBED_MOTION_SET\n        12         1         2         1\n";
   s << "*DEFINE_CURVE\n         1\n";
-  for (double ms : {0.0, 1.0, 3.0, 6.0, 8.0, 20.0}) s << fmt::format("{:20.10g}{:20.10g}\n", ms * 1e-3, x_of(ms * 1e-3));
+  for (double ms : {0.0, 1.0, 3.0, 30.0, 50.0, 100.0}) s << fmt::format("{:20.10g}{:20.10g}\n", ms * 1e-3, x_of(ms * 1e-3));
   s << "*DEFINE_CURVE_TITLE\nLV pressure\n       101\n                 0.0              0.0100\n"
     << "                 1.0              0.0100\n";
   s << valve << "*END\n";
@@ -92,11 +94,7 @@ deck::Deck read(const std::string& text, const std::string& name) {
 TEST(ValveMonitor, PrescribedFreeEdgeGivesKnownGoaHistory) {
   valvetest::TempDir dir("monitor");
   const deck::Deck d = read(deck_text(kValve), dir.file("edge.k"));
-  solver::RunOptions opt;
-  opt.out_dir = dir.file("out");
-  opt.quiet = true;
-  opt.ncpu = 1;
-  const auto r = app::run_with_observers(d, opt);
+  const auto r = valvetest::run_quietly(d, dir.file("out"));
   ASSERT_EQ(r.status, 0) << r.message;
 
   // goa.csv: every sample on the analytic history.
@@ -114,8 +112,8 @@ TEST(ValveMonitor, PrescribedFreeEdgeGivesKnownGoaHistory) {
     last_t = t;
     ++rows;
   }
-  EXPECT_GE(rows, 20);                 // every 0.5 ms over 10 ms, plus the first and the last
-  EXPECT_NEAR(last_t, 0.010, 1e-4);
+  EXPECT_GE(rows, 155);                // every 0.5 ms (a little more: each at the first step after it
+  EXPECT_NEAR(last_t, 0.080, 1e-4);    // is due) over 80 ms
 
   // valve_metrics.json: the trapezoid's events (samples every 0.5 ms, at the first step after
   // each due time: crossings within a step or two of the exact ones).
@@ -123,8 +121,12 @@ TEST(ValveMonitor, PrescribedFreeEdgeGivesKnownGoaHistory) {
   EXPECT_NEAR(j["goa_max_cm2"].number, goa_of(4), 1e-9);
   EXPECT_NEAR(j["t_goa_max_s"].number, 0.003, 1e-4);
   EXPECT_NEAR(j["regurgitant_area_cm2"].number, goa_of(0.4), 1e-9);
-  const double t_open = 1.0 + 0.05 * 2, t_full = 1.0 + 0.9 * 2;
-  const double t_cs = 6 + 0.4 / 1.8, t_closed = 6 + (4 - (0.4 + 0.05 * 3.6)) / 1.8;
+  // Levels from the baseline (x = 0.4 after closure): x = 0.4 + 0.05 x 3.6 and 0.4 + 0.9 x 3.6.
+  const double x_lo = 0.4 + 0.05 * 3.6, x_hi = 0.4 + 0.9 * 3.6;
+  EXPECT_NEAR(j["baseline_cm2"].number, goa_of(0.4), 1e-9);
+  const double t_open = 1.0 + x_lo / 2, t_full = 1.0 + x_hi / 2;
+  const double t_cs = 30 + (4 - x_hi) / 0.18, t_closed = 30 + (4 - x_lo) / 0.18;
+  EXPECT_TRUE(j["events_s"]["gradient_positive"].is_null());  // no aortic pressure curve: no check
   EXPECT_NEAR(j["et_ms"].number, t_closed - t_open, 0.05);
   EXPECT_NEAR(j["rvot_ms"].number, t_full - t_open, 0.05);
   EXPECT_NEAR(j["rvct_ms"].number, t_closed - t_cs, 0.05);
@@ -136,6 +138,7 @@ TEST(ValveMonitor, PrescribedFreeEdgeGivesKnownGoaHistory) {
 
   std::string why;
   EXPECT_TRUE(valvetest::well_formed_xml(valvetest::read_text(dir.file("out/goa.svg")), &why)) << why;
+  EXPECT_TRUE(valvetest::well_formed_xml(valvetest::read_text(dir.file("out/goa_systole.svg")), &why)) << why;
   EXPECT_FALSE(std::filesystem::exists(dir.file("out/goa.csv.tmp")));
 }
 

@@ -1,4 +1,5 @@
-// Helpers of the valve tests: temporary folders, reading files, a minimal XML well-formedness check.
+// Helpers of the valve tests: temporary folders, reading files, a minimal XML well-formedness check,
+// a quiet one-thread run.
 #pragma once
 
 #include <unistd.h>
@@ -9,6 +10,8 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "app/run_support.hpp"
 
 namespace valvetest {
 
@@ -89,6 +92,16 @@ inline bool well_formed_xml(const std::string& xml, std::string* why) {
   if (!stack.empty()) return fail("unclosed <" + stack.back() + ">");
   if (roots != 1) return fail("expected one root element, got " + std::to_string(roots));
   return true;
+}
+
+/// Runs `deck` quietly on one thread into `out_dir`, with the observers it asks for (the valve
+/// monitor).
+inline valsalva::solver::RunResult run_quietly(const valsalva::deck::Deck& deck, const std::string& out_dir) {
+  valsalva::solver::RunOptions opt;
+  opt.out_dir = out_dir;
+  opt.quiet = true;
+  opt.ncpu = 1;
+  return valsalva::app::run_with_observers(deck, opt);
 }
 
 }  // namespace valvetest
