@@ -16,7 +16,7 @@ using namespace valsalva;
 // measured 2026-12-24 (branch events): opening starts 0.115436 s (the gradient check), GOA rise
 // 0.115025 s, full opening 0.123249 s, RVOT 7.81 ms, GOA 4.772 cm^2 at 0.140 s (the end: the
 // leaflet is still opening after its snap), pre-opening baseline 0.0035 cm^2. docs/valve.md's
-// 1302-shell beat: GOA max 4.76 cm^2 (at 0.150 s), RVOT 7.93 ms.
+// 1302-shell beat: GOA max 4.76 cm^2 (at 0.150 s), RVOT 7.6 ms (7.93 with the rules before issue 22).
 TEST(ValveRegression, PericardialShellsOpenAsDocumented) {
   valvetest::TempDir dir("regression");
   valve::DeckOptions o = valve::case_options(valve::valve_case("invitro_pericardial"), true);
@@ -43,7 +43,7 @@ TEST(ValveRegression, PericardialShellsOpenAsDocumented) {
   EXPECT_LE(ev["goa_rise"].number, ev["opening_starts"].number);
   EXPECT_GT(ev["goa_rise"].number, ev["opening_starts"].number - 0.005);
   // Full opening and RVOT within one sample interval (1 ms) of today's run; the documented
-  // 1302-shell RVOT (7.93 ms) lies inside.
+  // 1302-shell RVOT (7.6 ms) lies inside.
   EXPECT_NEAR(ev["full_opening"].number, 0.123249, 1e-3);
   EXPECT_NEAR(j["rvot_ms"].number, 7.81, 1.0);
   // GOA within 3 % (the mesh study's acceptance) of today's 4.772 cm^2 and of the documented
