@@ -145,8 +145,8 @@ TEST(ValveEvents, RunEndingBeforeClosureUsesThePreOpeningPlateau) {
 }
 
 // Patient 1 as the dry model gives it (shells, docs/valve.md): the GOA rises from its diastolic
-// level while LVP < AP (the root and leaflet unload as the ventricle's pressure rises), reaching
-// 45 % of its swing when the gradient turns positive. The GOA alone puts the opening in diastole;
+// level while LVP < AP (the back-pressure on the leaflet falls as the ventricle's pressure
+// rises), reaching 45 % of its swing when the gradient turns positive. The GOA alone puts the opening in diastole;
 // with the gradient the opening starts where LVP - AP turns positive.
 TEST(ValveEvents, GradientKeepsTheOpeningOutOfDiastole) {
   // GOA (cm^2): 0.05 to 40 ms, 0.20 at 106 ms, 0.39 at 270 ms, held to 300, 0.05 at 570, held.
