@@ -57,7 +57,7 @@ SolidShape dyna_shape(const std::array<Id, 8>& n) {
 std::optional<DynaSolid> dyna_solid(Topology t, const std::vector<Id>& nodes, std::string* why) {
   std::vector<Id> c;
   DynaSolid s;
-  if (t == Topology::Tet10) {
+  if (t == Topology::Tet4 || t == Topology::Tet10) {
     if (!corners(nodes, 4, c, why)) return std::nullopt;
     s.n = {c[0], c[1], c[2], c[3], c[3], c[3], c[3], c[3]};
     s.shape = distinct({c[0], c[1], c[2], c[3]}) ? SolidShape::Tet : SolidShape::Irregular;

@@ -2,6 +2,7 @@
 // M M M M, prism I J K K M N O O, pyramid I J K L M M M M) become LS-DYNA's repeated-node forms
 // (tet n1 n2 n3 n4 n4 n4 n4 n4, wedge n1 n2 n3 n4 n5 n5 n6 n6, pyramid n1..n5 n5 n5 n5), quadratic
 // elements keep their corners, and the faces of an LS-DYNA solid are listed with outward normals.
+// The mapping depends on the shape only, so it is the same for every ANSYS type of that shape.
 #pragma once
 
 #include <array>

@@ -174,7 +174,13 @@ class Translator {
                             "several components goes to the part of the first one in the file",
                             shared));
     }
-    std::map<std::string, std::pair<std::size_t, std::uint32_t>> reduced, skipped;
+    std::map<std::string, std::pair<std::size_t, std::uint32_t>> skipped;
+    struct ByShape {  // a type translated by its shape that is warned about: quadratic or not structural
+      const ElementInfo* info = nullptr;
+      std::size_t count = 0;
+      std::uint32_t line = 0;
+    };
+    std::map<std::string, ByShape> by_shape;
     std::map<int, std::uint32_t> layered;  // section id -> its SECTYPE line
     for (const CdbElement& e : m_.elements) {
       const ElementType* t = m_.type(e.type);
@@ -213,12 +219,11 @@ class Translator {
           fail(e.line, fmt::format("EBLOCK: element {} ({}) names node {}, which no NBLOCK "
                                    "defines; expected a node number from the NBLOCK",
                                    e.id, t->name, n));
-      const bool quadratic = topo == Topology::Hex20 || topo == Topology::Tet10 ||
-                             topo == Topology::Quad8;
-      if (quadratic) {
-        auto& r = reduced[t->name];
-        if (r.first++ == 0) r.second = e.line;
-        ++out_.report.reduced;
+      if (is_quadratic(topo)) ++out_.report.reduced;
+      if (is_quadratic(topo) || !info->physics.empty()) {
+        ByShape& b = by_shape[t->name];
+        if (b.count == 0) b = {info, 0, e.line};
+        ++b.count;
       }
       p.mat = e.mat;
       if (!p.solid) {
@@ -234,13 +239,21 @@ class Translator {
       element_plan_[e.id] = plans_.size();
       plans_.push_back(p);
     }
-    for (const auto& [name, r] : reduced) {
-      const bool tet = name == "SOLID187" || name == "SOLID92";
-      const bool shell = name == "SHELL281";
-      warn(r.second, fmt::format("{}: {} quadratic elements reduced to their {} corner nodes "
-                                 "(*ELEMENT_{} {}); mid-side nodes stay in *NODE, unattached",
-                                 name, r.first, tet ? 4 : shell ? 4 : 8, shell ? "SHELL" : "SOLID",
-                                 tet ? "n1 n2 n3 n4 n4 n4 n4 n4" : shell ? "n1..n4" : "n1..n8"));
+    for (const auto& [name, b] : by_shape) {
+      const Topology topo = b.info->topology;
+      const std::string corners = fmt::format("reduced to their {} corner nodes ({}); mid-side "
+                                              "nodes stay in *NODE, unattached",
+                                              corner_count(topo), dyna_form(topo));
+      if (b.info->physics.empty())  // structural, quadratic
+        warn(b.line, fmt::format("{}: {} quadratic elements {}", name, b.count, corners));
+      else
+        warn(b.line, fmt::format("{} ({}): {} elements translated by their shape as {}{}; what "
+                                 "ANSYS models with them (degrees of freedom, KEYOPTs, real "
+                                 "constants other than a shell thickness) does not carry over, "
+                                 "the deck's material and section decide",
+                                 name, b.info->physics, b.count, dyna_kind(topo),
+                                 is_quadratic(topo) ? ", " + corners
+                                                    : fmt::format(" ({})", dyna_form(topo))));
     }
     for (const auto& [name, s] : skipped) {
       warn(s.second, fmt::format("{}: {} elements skipped (no LS-DYNA counterpart in translate); "

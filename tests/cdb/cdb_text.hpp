@@ -51,6 +51,21 @@ inline std::string nblock(const std::vector<N>& nodes, bool long_format = true,
   return s;
 }
 
+/// Nodes 1..8 of a unit cube (1 2 3 4 the bottom, counter-clockwise seen from above, 5..8 on top)
+/// and 9..20 at its centre, stand-ins for mid-side nodes.
+inline std::vector<N> unit_cube_nodes() {
+  std::vector<N> n = {{1, 0, 0, 0}, {2, 1, 0, 0}, {3, 1, 1, 0}, {4, 0, 1, 0},
+                      {5, 0, 0, 1}, {6, 1, 0, 1}, {7, 1, 1, 1}, {8, 0, 1, 1}};
+  for (long k = 9; k <= 20; ++k) n.push_back({k, 0.5, 0.5, 0.5});
+  return n;
+}
+
+/// Corner nodes followed by the first `count` stand-in mid-side nodes 9, 10, ...
+inline std::vector<long> with_midside(std::vector<long> corners, long count) {
+  for (long k = 0; k < count; ++k) corners.push_back(9 + k);
+  return corners;
+}
+
 struct E {
   long id;
   int type;

@@ -27,6 +27,8 @@ namespace {
 using namespace valsalva::cdb;
 using valsalva::cdbtest::E;
 using valsalva::cdbtest::N;
+using valsalva::cdbtest::unit_cube_nodes;
+using valsalva::cdbtest::with_midside;
 namespace deck = valsalva::deck;
 namespace fs = std::filesystem;
 namespace json = valsalva::testjson;
@@ -72,7 +74,7 @@ std::unordered_map<Id, Point> coordinates(const CdbModel& m) {
 /// Volume of an ANSYS solid from the CDB itself: its corners in ANSYS order (the collapsed forms
 /// I J K K M M M M etc. are exact as trilinear hexahedra), tetrahedra from I J K L.
 double cdb_volume(const CdbElement& e, Topology t, const std::unordered_map<Id, Point>& x) {
-  if (t == Topology::Tet10) return tet_volume(x.at(e.nodes[0]), x.at(e.nodes[1]), x.at(e.nodes[2]), x.at(e.nodes[3]));
+  if (corner_count(t) == 4) return tet_volume(x.at(e.nodes[0]), x.at(e.nodes[1]), x.at(e.nodes[2]), x.at(e.nodes[3]));
   std::array<Point, 8> p;
   for (int k = 0; k < 8; ++k) p[k] = x.at(e.nodes[k]);
   return trilinear_volume(p);
@@ -193,7 +195,7 @@ TEST(CdbTranslateCorpus, CountsDeckReadBackAndGeometry) {
     for (const CdbElement& e : m.elements) {
       const ElementInfo* info = element_info(m.type(e.type)->number);
       if (!info || info->topology == Topology::Unsupported) continue;
-      const std::size_t nc = (info->topology == Topology::Hex8 || info->topology == Topology::Hex20) ? 8 : 4;
+      const auto nc = static_cast<std::size_t>(corner_count(info->topology));
       corners.insert(e.nodes.begin(), e.nodes.begin() + static_cast<long>(std::min(nc, e.nodes.size())));
     }
     EXPECT_EQ(t.report.corner_nodes, corners.size());
@@ -263,7 +265,7 @@ TEST(CdbTranslateCorpus, DegenerateShapes) {
     for (const CdbElement& e : m.elements) {
       const ElementInfo* info = element_info(m.type(e.type)->number);
       if (!info || !is_solid(info->topology)) continue;
-      if (info->topology == Topology::Tet10) {
+      if (corner_count(info->topology) == 4) {
         ++want["tetrahedron"];
         continue;
       }
@@ -335,31 +337,17 @@ TEST(CdbTranslateCorpus, ComponentPartsAndSegments) {
 
 // ---- shapes ----------------------------------------------------------------------------------
 
-std::vector<N> unit_nodes() {
-  // 1..8: unit cube (1 2 3 4 bottom counter-clockwise seen from above, 5..8 on top); 9..20 spare.
-  std::vector<N> n = {{1, 0, 0, 0}, {2, 1, 0, 0}, {3, 1, 1, 0}, {4, 0, 1, 0},
-                      {5, 0, 0, 1}, {6, 1, 0, 1}, {7, 1, 1, 1}, {8, 0, 1, 1}};
-  for (long k = 9; k <= 20; ++k) n.push_back({k, 0.5, 0.5, 0.5});
-  return n;
-}
-
 TEST(CdbTranslate, SolidShapesAndQuadraticElements) {
-  std::vector<long> mid(12);
-  for (int k = 0; k < 12; ++k) mid[k] = 9 + k;
-  auto with_mid = [&](std::vector<long> c, std::size_t n) {
-    c.insert(c.end(), mid.begin(), mid.begin() + static_cast<long>(n));
-    return c;
-  };
   std::string text = "ET,1,185\nET,2,186\nET,3,187\nET,4,92\nMP,EX,1,1e6\nMP,DENS,1,1e-9\nMP,NUXY,1,0.45\n" +
-                     valsalva::cdbtest::nblock(unit_nodes()) +
+                     valsalva::cdbtest::nblock(unit_cube_nodes()) +
                      valsalva::cdbtest::eblock({
                          {1, 1, {1, 2, 3, 4, 5, 6, 7, 8}},                       // hexahedron
                          {2, 1, {1, 2, 4, 4, 5, 5, 5, 5}},                       // tet K=L, M..P
                          {3, 1, {1, 2, 4, 4, 5, 6, 8, 8}},                       // prism K=L, O=P
                          {4, 1, {1, 2, 3, 4, 5, 5, 5, 5}},                       // pyramid M..P
-                         {5, 2, with_mid({1, 2, 3, 4, 5, 6, 7, 8}, 12)},         // 20-node hex
-                         {6, 2, with_mid({1, 2, 4, 4, 5, 6, 8, 8}, 12)},         // 20-node prism
-                         {7, 3, with_mid({1, 2, 4, 5}, 6)},                      // 10-node tet
+                         {5, 2, with_midside({1, 2, 3, 4, 5, 6, 7, 8}, 12)},    // 20-node hex
+                         {6, 2, with_midside({1, 2, 4, 4, 5, 6, 8, 8}, 12)},    // 20-node prism
+                         {7, 3, with_midside({1, 2, 4, 5}, 6)},                 // 10-node tet
                          {8, 4, {1, 2, 4, 5}},                                   // mid-sides absent
                      });
   Translation t = translate_text(text);
@@ -403,7 +391,7 @@ TEST(CdbTranslate, SolidShapesAndQuadraticElements) {
 }
 
 TEST(CdbTranslate, InsideOutSolidIsReordered) {
-  std::string text = "ET,1,185\n" + valsalva::cdbtest::nblock(unit_nodes()) +
+  std::string text = "ET,1,185\n" + valsalva::cdbtest::nblock(unit_cube_nodes()) +
                      valsalva::cdbtest::eblock({{1, 1, {5, 6, 7, 8, 1, 2, 3, 4}},
                                                 {2, 1, {1, 4, 2, 2, 5, 5, 5, 5}}});
   Translation t = translate_text(text);
@@ -423,7 +411,7 @@ TEST(CdbTranslate, InsideOutSolidIsReordered) {
 // ---- shells, thickness, materials -------------------------------------------------------------
 
 std::string shell_model(const std::string& defs, int type = 1, int real = 1, int sec = 1, int mat = 1) {
-  return defs + valsalva::cdbtest::nblock(unit_nodes()) +
+  return defs + valsalva::cdbtest::nblock(unit_cube_nodes()) +
          valsalva::cdbtest::eblock({{1, type, {1, 2, 3, 4}, mat, real, sec},
                                     {2, type, {5, 6, 7, 7}, mat, real, sec}});
 }
@@ -496,7 +484,7 @@ TEST(CdbTranslate, PlaceholderMaterial) {
 
 TEST(CdbTranslate, PartBy) {
   // Types 1 (SOLID185) and 2 (SOLID185); materials 3 and 4; reals 5 and 6; components A and B.
-  std::string text = "ET,1,185\nET,2,185\n" + valsalva::cdbtest::nblock(unit_nodes()) +
+  std::string text = "ET,1,185\nET,2,185\n" + valsalva::cdbtest::nblock(unit_cube_nodes()) +
                      valsalva::cdbtest::eblock({{1, 1, {1, 2, 3, 4, 5, 6, 7, 8}, 3, 5},
                                                 {2, 1, {1, 2, 3, 4, 5, 6, 7, 8}, 4, 5},
                                                 {3, 2, {1, 2, 3, 4, 5, 6, 7, 8}, 3, 6},
@@ -539,7 +527,7 @@ TEST(CdbTranslate, PartBy) {
 // ---- sets and segments -------------------------------------------------------------------------
 
 TEST(CdbTranslate, ComponentsBecomeSets) {
-  std::string text = "ET,1,185\nET,2,181\nET,3,188\nR,2,0.1\n" + valsalva::cdbtest::nblock(unit_nodes()) +
+  std::string text = "ET,1,185\nET,2,181\nET,3,188\nR,2,0.1\n" + valsalva::cdbtest::nblock(unit_cube_nodes()) +
                      valsalva::cdbtest::eblock({{1, 1, {1, 2, 3, 4, 5, 6, 7, 8}},
                                                 {2, 2, {1, 2, 3, 4}, 1, 2},
                                                 {3, 3, {1, 2, 3}}}) +
@@ -573,7 +561,7 @@ TEST(CdbTranslate, ComponentsBecomeSets) {
 std::vector<std::array<long, 4>> kuhn_tets() {
   const std::vector<std::array<long, 4>> raw = {{1, 2, 3, 7}, {1, 3, 4, 7}, {1, 4, 8, 7},
                                                 {1, 8, 5, 7}, {1, 5, 6, 7}, {1, 6, 2, 7}};
-  auto nodes = unit_nodes();
+  auto nodes = unit_cube_nodes();
   std::vector<std::array<long, 4>> out;
   for (auto t : raw) {
     auto p = [&](long id) { return Point{nodes[id - 1].x, nodes[id - 1].y, nodes[id - 1].z}; };
@@ -591,7 +579,7 @@ TEST(CdbTranslate, SegmentsAreOuterFacesPointingOut) {
   std::vector<E> elems = {{1, 1, {1, 2, 3, 4, 5, 6, 7, 8}}, {2, 1, {2, 9, 10, 3, 6, 11, 12, 7}}};
   // Tets in a cube shifted to x in [2, 3]: nodes 101..108 = cube corners.
   for (int k = 0; k < 8; ++k) {
-    const N c = unit_nodes()[k];
+    const N c = unit_cube_nodes()[k];
     nodes.push_back({101 + k, c.x + 2, c.y, c.z});
   }
   long eid = 10;
@@ -693,7 +681,7 @@ MainRun run_main(const std::string& text, TranslateOptions o = {}) {
 }
 
 TEST(CdbTranslateMain, WritesTheDeck) {
-  std::string text = "ET,1,185\nMP,EX,1,1\nMP,DENS,1,1\n" + valsalva::cdbtest::nblock(unit_nodes()) +
+  std::string text = "ET,1,185\nMP,EX,1,1\nMP,DENS,1,1\n" + valsalva::cdbtest::nblock(unit_cube_nodes()) +
                      valsalva::cdbtest::eblock({{1, 1, {1, 2, 3, 4, 5, 6, 7, 8}}});
   MainRun r = run_main(text);
   EXPECT_EQ(r.rc, 0) << r.err;
@@ -706,7 +694,7 @@ TEST(CdbTranslateMain, WritesTheDeck) {
 }
 
 TEST(CdbTranslateMain, MalformedInputGivesFileLineErrorAndNoDeck) {
-  const std::string nodes = valsalva::cdbtest::nblock(unit_nodes());
+  const std::string nodes = valsalva::cdbtest::nblock(unit_cube_nodes());
   struct Case {
     std::string name, text, message;
     TranslateOptions opt = {};
