@@ -148,8 +148,9 @@ TEST(Contact, HeadOnImpactOfElasticBlocks) {
   const auto an = a.nodes(), bn = b.nodes();
   const Sums a0 = sums(r, an), b0 = sums(r, bn);
   const double ke0 = a0.ke + b0.ke, p_scale = a0.m * v0;
-  double max_pen = 0, max_dp = 0, max_ec = 0;
+  double max_pen = 0, max_dp = 0, max_ec = 0, max_de = 0;
   r.until(tend, [&] {
+    max_de = std::max(max_de, std::fabs(r.s().energy.total() - ke0));
     const Sums sa = sums(r, an), sb = sums(r, bn);
     for (int c = 0; c < 3; ++c) max_dp = std::max(max_dp, std::fabs(sa.p[c] + sb.p[c]));
     max_pen = std::max(max_pen, resultants(r).max_penetration);
@@ -160,10 +161,11 @@ TEST(Contact, HeadOnImpactOfElasticBlocks) {
   // Momentum: every contact pair adds forces that sum to zero; only rounding remains (1e-12 of M v0).
   EXPECT_LT(max_dp, 1e-12 * p_scale) << "largest |total momentum| during the run";
   EXPECT_EQ(resultants(r).active, 0u) << "the bars have separated";
-  // Rebound at the elastic answer: mean velocities -v0 and +v0 within 3 %, kinetic energy of the
-  // rigid-body motions at least 95 % of the initial (the rest rings in the bars).
-  EXPECT_NEAR(a1.v(0), -v0, 0.03 * v0);
-  EXPECT_NEAR(b1.v(0), v0, 0.03 * v0);
+  // Rebound at the elastic answer: mean velocities -v0 and +v0 within 0.3 % (what the README
+  // states; measured -0.26 %, what the 0.5 % of the energy left ringing in the bars takes from the
+  // rigid-body motions), whose kinetic energy is at least 95 % of the initial.
+  EXPECT_NEAR(a1.v(0), -v0, 0.003 * v0);
+  EXPECT_NEAR(b1.v(0), v0, 0.003 * v0);
   const double rigid_ke = 0.5 * a1.m * a1.v(0) * a1.v(0) + 0.5 * b1.m * b1.v(0) * b1.v(0);
   EXPECT_GT(rigid_ke / ke0, 0.95) << "rebound energy ratio";
   RecordProperty("rebound_energy_ratio", std::to_string(rigid_ke / ke0));
@@ -173,11 +175,16 @@ TEST(Contact, HeadOnImpactOfElasticBlocks) {
   // Contact energy: it held a good part of the kinetic energy during the impact and gives it back.
   EXPECT_GT(max_ec, 0.05 * ke0);
   EXPECT_LT(std::fabs(e.contact), 1e-3 * ke0) << "contact energy after separation";
-  // Energy balance: no external work (contact work is not external), total within 1 %.
+  // Energy balance: no external work (contact work is not external); after separation the total
+  // is back to E0 within the README's 0.1 % (measured +0.005 %). While the bars are in contact the
+  // booked contact energy lags the spring's work (measured 2.3 % of E0 at worst): 3 %.
   EXPECT_LT(std::fabs(e.external), 1e-9 * ke0);
-  EXPECT_NEAR(e.total(), ke0, 0.01 * ke0);
-  std::printf("impact: v_a %.1f v_b %.1f (v0 %.0f), rigid KE ratio %.4f, max penetration %.4g, total/E0 %.5f\n",
-              a1.v(0), b1.v(0), v0, rigid_ke / ke0, max_pen, e.total() / ke0);
+  EXPECT_NEAR(e.total(), ke0, 1e-3 * ke0);
+  EXPECT_LT(max_de, 0.03 * ke0) << "largest |total energy - E0| during the run";
+  std::printf("impact: v_a %.2f v_b %.2f (v0 %.0f, %+.3f %%), rigid KE ratio %.4f, max penetration %.4g, "
+              "total/E0 %.6f, largest |E - E0| / E0 %.3g\n",
+              a1.v(0), b1.v(0), v0, 100 * (-a1.v(0) / v0 - 1), rigid_ke / ke0, max_pen, e.total() / ke0,
+              max_de / ke0);
 }
 
 // 2. A 2 x 2 x 1 block rests under gravity on a fixed 4 x 4 x 1 block (offset by a quarter element so
@@ -256,7 +263,8 @@ TEST(Contact, CoulombFrictionDeceleratesAtMuG) {
   const double v2 = sums(r, top.nodes()).v(0), time2 = r.s().time;
   ASSERT_GT(v2, 0.5 * v0) << "still sliding";
   const double decel = (v1 - v2) / (time2 - time1);
-  EXPECT_NEAR(decel, fd * g, 0.02 * fd * g);
+  // Within the README's 0.1 % (measured -0.02 %).
+  EXPECT_NEAR(decel, fd * g, 0.001 * fd * g);
   std::printf("friction: deceleration %.6g (mu_d g %.6g), ratio %.4f\n", decel, fd * g, decel / (fd * g));
 }
 

@@ -179,15 +179,19 @@ TEST(MaterialRun, HeartTissueHexStretchedAlongFibreThenRotated) {
       const st::Run r = run_hexes(m.deck(1, 1), elform, U, kT);
       expect_uniform(r, {h[0], h[1], h[2], 0, 0, 0}, 1e-9 * std::fabs(h[0]));
       // Internal energy (the sum of sigma : D V dt on the mid-step geometry, with bulk viscosity far
-      // below it here) equals the strain energy W(F) V0 to the midpoint rule's O(dt^2): measured
-      // 4e-8, tolerance 1e-6.
+      // below it here) equals the strain energy W(F) V0: measured 4.1e-7 (2.1e-7 at half the
+      // step, 1.6e-7 at a quarter), tolerance 1e-6.
       EXPECT_NEAR(r.s().energy.internal, m.energy(l1, l2, l3), 1e-6 * m.energy(l1, l2, l3));
+      std::printf("ELFORM %d stretched: internal / W(F) V0 - 1 = %.3g\n", elform,
+                  r.s().energy.internal / m.energy(l1, l2, l3) - 1);
     }
     const st::Run r = run_hexes(m.deck(1, 1), elform, F, 2 * kT);
     expect_uniform(r, {h[1], h[0], h[2], 0, 0, 0}, 1e-9 * std::fabs(h[0]));
-    // Rotation does no work: the internal energy is still W(F) V0 (measured 8e-8; rates on the
+    // Rotation does no work: the internal energy is still W(F) V0 (measured 6.0e-7; rates on the
     // end-of-step geometry gave 1.4e-3 here).
     EXPECT_NEAR(r.s().energy.internal, m.energy(l1, l2, l3), 1e-6 * m.energy(l1, l2, l3));
+    std::printf("ELFORM %d rotated: internal / W(F) V0 - 1 = %.3g\n", elform,
+                r.s().energy.internal / m.energy(l1, l2, l3) - 1);
   }
 }
 

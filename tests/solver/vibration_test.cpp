@@ -1,5 +1,6 @@
 // Free vibration: the first natural frequency of a shell cantilever vs 1.875^2 sqrt(EI/(rho A L^4))
-// (Euler-Bernoulli), and energy conservation of undamped motion (energy ratio within 1 %).
+// (Euler-Bernoulli), and energy conservation of undamped motion (shells within 1 %, hexes within
+// 0.5 % with IHQ 4 and 0.4 % with IHQ 6).
 #include "solver_util.hpp"
 
 namespace {
@@ -51,20 +52,30 @@ TEST(Vibration, UndampedEnergyIsConserved) {
   ASSERT_GT(e0, 0);
   double worst = 0;
   r.until(0.03, [&] { worst = std::max(worst, std::fabs(r.s().energy.total() / e0 - 1)); });
+  std::printf("shell free vibration: largest |E/E0 - 1| %.4g\n", worst);
   EXPECT_LT(worst, 0.01) << "largest deviation of the energy ratio from 1";
   // The energy moved between kinetic and internal (the beam really vibrated).
   EXPECT_GT(r.s().energy.internal, 0.0);
 }
 
 TEST(Vibration, UndampedHexEnergyIsConserved) {
+  // A clamped hex cantilever swinging freely, with both stiffness hourglass forms (elastic, so
+  // their work is stored, not dissipated): IHQ 4 at LS-DYNA's default QM 0.1 (QM 1 makes this
+  // coarse beam unstable), IHQ 6 at QM 1. The energy ratio oscillates about 1 with the motion (no
+  // secular drift): measured at most 0.49 % off with IHQ 4 (half the energy is in the hourglass
+  // modes of this 2 x 2 section) and 0.37 % with IHQ 6; the README gives 0.5 % and 0.4 %.
   st::Grid h{10, 2, 2, 100, 10, 10};
-  std::string d = st::header(0.01, 0.8) + st::elastic(1, rho, E, nu) +
-                  "*SECTION_SOLID\n         1         1\n*HOURGLASS\n         1         6       1.0\n" +
-                  "*PART\nbeam\n         1         1         1         0         1\n" + st::hex_mesh(h) +
-                  st::clamped_and_swinging(h, 100.0) + "*END\n";
-  st::Run r(d);
-  const double e0 = r.s().energy.total();
-  double worst = 0;
-  r.until(0.01, [&] { worst = std::max(worst, std::fabs(r.s().energy.total() / e0 - 1)); });
-  EXPECT_LT(worst, 0.01);
+  for (const auto& [ihq, qm] : {std::pair{4, 0.1}, std::pair{6, 1.0}}) {
+    std::string d = st::header(0.01, 0.8) + st::elastic(1, rho, E, nu) +
+                    fmt::format("*SECTION_SOLID\n         1         1\n*HOURGLASS\n         1{:10d}{:10.4g}\n", ihq, qm) +
+                    "*PART\nbeam\n         1         1         1         0         1\n" + st::hex_mesh(h) +
+                    st::clamped_and_swinging(h, 100.0) + "*END\n";
+    st::Run r(d);
+    const double e0 = r.s().energy.total();
+    double worst = 0;
+    r.until(0.01, [&] { worst = std::max(worst, std::fabs(r.s().energy.total() / e0 - 1)); });
+    std::printf("hex free vibration, IHQ %d: largest |E/E0 - 1| %.4g\n", ihq, worst);
+    EXPECT_LT(worst, ihq == 4 ? 0.005 : 0.004) << "IHQ " << ihq;
+    EXPECT_GT(r.s().energy.internal, 0.0);
+  }
 }

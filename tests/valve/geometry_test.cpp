@@ -144,49 +144,105 @@ TEST(ValveGeometry, JacobianCheckCanFail) {
   EXPECT_LT(valve::min_corner_jacobian(fold), 0);
 }
 
+namespace {
+
+// Table 4.1 of the thesis ("Specific dimensions of the model", after Labrosse et al. 2010), as
+// printed, in mm: the mesh is checked against these, not against RootDimensions' defaults.
+namespace table41 {
+constexpr double kBaseInnerDiameter = 23.0;
+constexpr double kCommissureInnerDiameter = 18.2;
+constexpr double kValveHeight = 17.8;         // H
+constexpr double kSinusHeight = 21.0;         // h_s
+constexpr double kLeafletHeight = 13.1;       // L_h
+constexpr double kFreeEdgeLength = 28.0;      // L_f
+constexpr double kSinusMaxInnerRadius = 17.2;
+constexpr double kSinusMaxRadiusHeight = 4.0;
+constexpr double kAorticThickness = 3.4;
+constexpr double kLeafletThicknessHealthy = 0.5;  // the range is 0.5 - 2.5 mm
+}  // namespace table41
+
+/// Wall nodes come first, in stacks of (wall layers + 1) from the inner surface outward; the last
+/// one is the outer corner of the top row. Returns how many there are.
+std::size_t wall_node_count(const ValveMesh& m) {
+  return static_cast<std::size_t>(*std::max_element(m.top_nodes.begin(), m.top_nodes.end())) + 1;
+}
+
+/// (z, r) of the inner wall nodes in the column through the sinus middle, from the bottom up.
+std::vector<std::pair<double, double>> sinus_column(const ValveMesh& m, int nlay) {
+  std::vector<std::pair<double, double>> column;
+  for (std::size_t n = 0; n < wall_node_count(m); n += nlay) {
+    const V3& x = m.nodes[n];
+    if (std::fabs(x[1]) <= 1e-9 && x[0] > 0) column.push_back({x[2], radius(x)});
+  }
+  std::sort(column.begin(), column.end());
+  return column;
+}
+
+}  // namespace
+
 TEST(ValveGeometry, Table41DimensionsFromTheMesh) {
+  namespace t41 = table41;
   const ValveMesh& m = default_mesh();
-  const valve::RootDimensions d;
-  // Wall nodes come first, in stacks of (wall layers + 1) from the inner surface outward; the
-  // last one is the outer corner of the top row.
-  const int nlay = 3;
-  const std::size_t nwall = static_cast<std::size_t>(*std::max_element(m.top_nodes.begin(), m.top_nodes.end())) + 1;
+  const int nlay = 3;  // wall layers + 1
+  const std::size_t nwall = wall_node_count(m);
   ASSERT_EQ(nwall % nlay, 0u);
   // Base (LVOT, z <= 0): inner diameter 23 mm exactly; wall 3.4 mm radially everywhere.
   for (std::size_t n = 0; n < nwall; n += nlay) {
     const V3& x = m.nodes[n];
-    if (x[2] <= 0) EXPECT_NEAR(2 * radius(x), d.base_diameter, 1e-9) << "node " << n + 1;
-    EXPECT_NEAR(radius(m.nodes[n + 2]) - radius(x), d.wall_thickness, 1e-9) << "node " << n + 1;
+    if (x[2] <= 0) {
+      EXPECT_NEAR(2 * radius(x), t41::kBaseInnerDiameter, 1e-9) << "node " << n + 1;
+    }
+    EXPECT_NEAR(radius(m.nodes[n + 2]) - radius(x), t41::kAorticThickness, 1e-9) << "node " << n + 1;
     EXPECT_NEAR(std::atan2(m.nodes[n + 2][1], m.nodes[n + 2][0]), std::atan2(x[1], x[0]), 1e-12);
   }
-  // Commissures: the ends of the free edge, at the valve height, inner diameter 18.2 mm.
+  // Commissures: the ends of the free edge, at the valve height, inner diameter 18.2 mm (nodes
+  // placed there: exact to rounding).
   for (auto c : {m.free_edge.front(), m.free_edge.back()}) {
-    EXPECT_NEAR(2 * radius(m.nodes[c]), d.commissure_diameter, 1e-9);
-    EXPECT_NEAR(m.nodes[c][2], d.valve_height, 1e-9);
+    EXPECT_NEAR(2 * radius(m.nodes[c]), t41::kCommissureInnerDiameter, 1e-9);
+    EXPECT_NEAR(m.nodes[c][2], t41::kValveHeight, 1e-9);
   }
-  // Sinus: largest inner radius 17.2 mm near 4 mm, back to the STJ radius at 21 mm. Along the
-  // mid-sinus column the rows are ~0.3-1 mm apart: tolerances of a row.
-  double rmax = 0, zmax = 0, z_stj = 1e9;
-  for (std::size_t n = 0; n < nwall; n += nlay) {
-    const V3& x = m.nodes[n];
-    if (std::fabs(x[1]) > 1e-9 || x[0] < 0) continue;  // the column through the sinus middle
-    if (radius(x) > rmax) rmax = radius(x), zmax = x[2];
+  // Sinus, on the inner surface of the column through the sinus middle, in the default mesh (rows
+  // 1.1 mm apart) and one with 4 times the rows above the attachment (0.27 mm). A mesh honours the
+  // table to a row: the widest row is one of the two around 4 mm, no node lies outside 17.2 mm
+  // (they sit on the profile; measured 17.162 and 17.197), and the STJ radius (the ascending
+  // aorta's) is first reached by the first row at or above 21 mm, the row below being still wider.
+  valve::GeometryOptions fine;
+  fine.mesh = valve::resolution_for(6000, false);
+  fine.mesh.upper_rows *= 4;
+  const ValveMesh fine_mesh = valve::build_valve_mesh(fine);
+  for (const ValveMesh* mesh : std::array{&m, &fine_mesh}) {
+    const bool is_default = mesh == &m;
+    const auto column = sinus_column(*mesh, nlay);
+    SCOPED_TRACE(is_default ? "default mesh" : "4 x the rows");
+    ASSERT_GT(column.size(), 10u);
+    const auto widest = std::max_element(column.begin(), column.end(),
+                                         [](const auto& a, const auto& b) { return a.second < b.second; });
+    ASSERT_TRUE(widest != column.begin() && widest + 1 != column.end());
+    const double zw = widest->first, z_below = (widest - 1)->first, z_above = (widest + 1)->first;
+    const double h = t41::kSinusMaxRadiusHeight;
+    EXPECT_TRUE((zw <= h && z_above > h) || (zw >= h && z_below < h))
+        << "widest row at z = " << zw << ", its neighbours at " << z_below << " and " << z_above;
+    EXPECT_LE(widest->second, t41::kSinusMaxInnerRadius + 1e-9);
+    EXPECT_GT(widest->second, t41::kSinusMaxInnerRadius - (is_default ? 0.05 : 0.005));
+    const double r_stj = column.back().second;  // the top row: the ascending aorta
+    const auto stj = std::find_if(column.begin(), column.end(), [&](const auto& c) {
+      return c.first > zw && std::fabs(c.second - r_stj) < 1e-6;
+    });
+    ASSERT_TRUE(stj != column.end() && stj != column.begin());
+    EXPECT_GE(stj->first, t41::kSinusHeight - 1e-9);
+    EXPECT_LT((stj - 1)->first, t41::kSinusHeight);
+    EXPECT_GT((stj - 1)->second, r_stj + 1e-6);
+    std::printf("%s: widest row r %.4f at z %.3f (rows %.3f, %.3f); STJ row %.3f\n",
+                is_default ? "default mesh" : "4 x the rows", widest->second, zw, z_below, z_above, stj->first);
   }
-  for (std::size_t n = 0; n < nwall; n += nlay) {
-    const V3& x = m.nodes[n];
-    if (std::fabs(x[1]) > 1e-9 || x[0] < 0 || x[2] < zmax) continue;
-    if (std::fabs(radius(x) - d.stj_radius()) < 1e-6) z_stj = std::min(z_stj, x[2]);
-  }
-  EXPECT_NEAR(rmax, d.sinus_max_radius, 0.05);
-  EXPECT_NEAR(zmax, d.sinus_max_height, 0.6);
-  EXPECT_NEAR(z_stj, d.sinus_height, 1.2);
-  // Free edge length 28 mm (polyline of its nodes; straight in each plane, so exact).
+  // Free edge length 28 mm (polyline of its nodes; straight from each commissure to the
+  // coaptation point, so exact to rounding).
   double lf = 0;
   for (std::size_t k = 1; k < m.free_edge.size(); ++k) lf += norm(sub(m.nodes[m.free_edge[k]], m.nodes[m.free_edge[k - 1]]));
-  EXPECT_NEAR(lf, d.free_edge_length, 1e-6);
+  EXPECT_NEAR(lf, t41::kFreeEdgeLength, 1e-9);
   // Leaflet height: the centre line (s = 0) of the ventricular surface from the base to the
-  // coaptation point, 13.1 mm: the coaptation point is placed off the axis for it (the polyline of
-  // the mesh nodes is shorter than the curve by 0.1 %: 0.5 % allowed).
+  // coaptation point, 13.1 mm: the coaptation point is placed off the axis for it. The polyline of
+  // the mesh nodes is a chord of the curve, shorter than it (measured by 0.005 %): 0.1 % allowed.
   std::vector<char> ventricular(m.nodes.size(), 0);
   for (const auto& f : m.leaflet_faces)
     for (auto n : f) ventricular[n] = 1;
@@ -201,16 +257,21 @@ TEST(ValveGeometry, Table41DimensionsFromTheMesh) {
   EXPECT_NEAR(centre.back().second[0], m.dims.coaptation_offset, 1e-9);  // ends on the bisector
   EXPECT_NEAR(centre.back().second[1], 0.0, 1e-9);
   EXPECT_NEAR(m.dims.coaptation_offset, 0.471, 0.005);
-  EXPECT_NEAR(lh, d.leaflet_height, 0.005 * d.leaflet_height);
-  // Leaflet thickness: mean over the leaflet = volume / ventricular area, within 10 % of t at
-  // 0.5 mm (the thickness direction leans off the normal near the attachment and the commissures).
+  EXPECT_LE(lh, t41::kLeafletHeight + 1e-9);
+  EXPECT_GT(lh, (1 - 0.001) * t41::kLeafletHeight);
+  // Leaflet thickness, the healthy end of the table's range (UnloadedFreeEdgeOnOrOffTheSymmetry-
+  // Planes checks 2.5 mm): mean over the leaflet = volume / ventricular area, within 10 % of 0.5 mm
+  // (measured 0.468: the thickness direction leans off the normal near the attachment and the
+  // commissures).
   double vol = 0, area = 0;
   for (std::size_t e = 0; e < m.elements.size(); ++e)
     if (m.part[e] == valve::kLeaflet) vol += hex_volume(corners(m, e));
   for (const auto& f : m.leaflet_faces) area += 0.5 * norm(face_normal(m, f));
-  EXPECT_NEAR(vol / area, d.leaflet_thickness, 0.10 * d.leaflet_thickness);
-  // Total height 52 mm (thesis §5.3.1).
-  EXPECT_NEAR(d.z_top() - d.z_bottom(), 52.0, 1e-9);
+  EXPECT_NEAR(vol / area, t41::kLeafletThicknessHealthy, 0.10 * t41::kLeafletThicknessHealthy);
+  // Total height 52 mm (thesis §5.3.1: LVOT, root and ascending aorta), from the mesh's extent.
+  double zlo = 1e9, zhi = -1e9;
+  for (const V3& x : m.nodes) zlo = std::min(zlo, x[2]), zhi = std::max(zhi, x[2]);
+  EXPECT_NEAR(zhi - zlo, 52.0, 1e-9);
 }
 
 // Built closed (coaptation_offset 0) the free edge lies on the planes; built open (the default,
