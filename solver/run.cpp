@@ -47,6 +47,52 @@ std::string hms(double s) {
   return fmt::format("{:02d}:{:02d}:{:02d}", t / 3600, (t / 60) % 60, t % 60);
 }
 
+/// Where mass scaling put its mass: "added mass by part: part 2 (sinus) +1.12 % of its mass (78 of
+/// 1384 elements; most to element 2040, 13.2 times its own); ...", or "" without any. The step of
+/// a scaled model is set by the parts that take mass: this is what to look at before a part's mesh
+/// or scaling is changed.
+std::string added_mass_by_part(const Model& m, const State& st) {
+  if (!(st.added_mass > 0)) return {};
+  struct Tally {
+    double added = 0, worst = 0;
+    long long scaled = 0, count = 0;
+    deck::Id worst_id = 0;
+  };
+  std::vector<Tally> t(m.parts.size());
+  auto tally = [&](int part, const std::vector<double>& am, const std::vector<deck::Id>& ids,
+                   const std::vector<double>& own, std::size_t n) {
+    Tally& p = t[part];
+    for (std::size_t q = 0; q < n; ++q) {
+      p.added += am[q];
+      p.scaled += am[q] > 0;
+      if (own[q] > 0 && am[q] / own[q] > p.worst) p.worst = am[q] / own[q], p.worst_id = ids[q];
+    }
+    p.count += static_cast<long long>(n);
+  };
+  std::vector<double> own;
+  for (std::size_t b = 0; b < m.solids.size(); ++b) {
+    const SolidBlock& blk = m.solids[b];
+    own.assign(blk.count, 0.0);
+    for (std::size_t q = 0; q < blk.count; ++q) own[q] = blk.material->density() * blk.vol0[q];
+    tally(blk.part, st.solids[b].added_mass, blk.ids, own, blk.count);
+  }
+  for (std::size_t b = 0; b < m.shells.size(); ++b) {
+    const ShellBlock& blk = m.shells[b];
+    own.assign(blk.count, 0.0);
+    for (std::size_t q = 0; q < blk.count; ++q) own[q] = blk.material->density() * blk.area0[q] * blk.thick0[q];
+    tally(blk.part, st.shells[b].added_mass, blk.ids, own, blk.count);
+  }
+  std::string s = "added mass by part:";
+  for (std::size_t p = 0; p < m.parts.size(); ++p)
+    if (t[p].added > 0)
+      s += fmt::format(" part {} ({}) +{:.3g} % of its mass ({} of {} elements; most to element {}, {:.3g} times its "
+                       "own);",
+                       m.parts[p].id, m.parts[p].title, m.parts[p].mass > 0 ? 100 * t[p].added / m.parts[p].mass : 0.0,
+                       t[p].scaled, t[p].count, t[p].worst_id, t[p].worst);
+  s.pop_back();
+  return s;
+}
+
 }  // namespace
 
 RunResult run_deck(const deck::Deck& deck, const RunOptions& opt) {
@@ -238,6 +284,7 @@ RunResult run_deck(const deck::Deck& deck, const RunOptions& opt) {
                        st.time, st.cycle, res.wall_seconds, ecyc / res.wall_seconds,
                        ecyc > 0 ? 1e9 * res.wall_seconds / ecyc : 0.0, outputs->d3plot_states(),
                        outputs->energy_ratio(solver), st.added_mass));
+  if (const std::string am = added_mass_by_part(m, st); !am.empty()) log.line(am);
   for (auto& o : opt.observers) o->finish(solver, res);
   return res;
 }

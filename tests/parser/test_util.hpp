@@ -7,6 +7,8 @@
 #include <fstream>
 #include <string>
 
+#include <unistd.h>  // getpid
+
 #include "parser/reader.hpp"
 
 namespace vt {

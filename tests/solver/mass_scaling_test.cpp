@@ -2,6 +2,10 @@
 // is L / c with c^2 = E / rho (nu = 0, at rest: no bulk viscosity), and it grows with sqrt(rho), so
 // reaching a target step T takes the mass m ((T / dt_e)^2 - 1). Scaled elements carry waves at
 // c sqrt(m / (m + added)).
+#include <fstream>
+#include <sstream>
+
+#include "../parser/test_util.hpp"
 #include "solver_util.hpp"
 
 namespace {
@@ -125,4 +129,20 @@ TEST(MassScaling, AddedMassKeepsTheMomentum) {
   r.until(t);
   ASSERT_GT(r.s().added_mass, 1.5 * m0) << "the test needs mass added during the run";
   EXPECT_NEAR(momentum(), p0, 1e-9 * std::fabs(p0));
+}
+
+// The run's messages say where the mass went, per part: the bar's 4 thin elements each gain
+// 0.8^2 / 0.5^2 - 1 = 1.56 times their mass (0.5 rho), 3.12 rho of the part's 8 rho (39 %).
+TEST(MassScaling, MessagesNameTheAddedMassByPart) {
+  vt::TempDir t("ms_parts");
+  const std::string deck = t.file("bar.k", bar(10, 4, controls(1e-6, -0.8 / c)));
+  auto r = vt::run_cli("run " + deck + " --out " + (t.path / "o").string() + " --quiet");
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream f(t.path / "o" / "messages");
+  std::stringstream m;
+  m << f.rdbuf();
+  EXPECT_NE(m.str().find("added mass by part: part 1 (bar) +39 % of its mass (4 of 10 elements; most to element 1, "
+                         "1.56 times its own)\n"),
+            std::string::npos)
+      << m.str();
 }
