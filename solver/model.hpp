@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <stdexcept>
@@ -176,6 +177,14 @@ struct Controls {
   bool mass_scaling_first_step_only = false;  ///< MS1ST
   double end_mass_percent = 0;  ///< ENDMAS: stop when mass scaling has added this % of the mass (<= 0: off)
   const Curve* dt_max_curve = nullptr;  ///< LCTM
+  /// DT2MSLC: |DT2MS| vs time; where the curve is above |DT2MS| it is the target (LS-DYNA: the curve
+  /// can only increase the magnitude), with DT2MS's sign (DT2MS 0: mass only where needed).
+  const Curve* dt2ms_curve = nullptr;
+  double dt2ms_at(double t) const {
+    if (!dt2ms_curve) return dt2ms;
+    const double v = std::fabs(dt2ms_curve->eval(t));
+    return v <= std::fabs(dt2ms) ? dt2ms : (dt2ms > 0 ? v : -v);
+  }
   int isdo = 0;
   double q1 = 1.5, q2 = 0.06;
   int bulk_type = 1;          ///< *CONTROL_BULK_VISCOSITY TYPE

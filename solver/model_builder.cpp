@@ -214,6 +214,7 @@ class Builder {
       c.dt2ms = ts->num("DT2MS");
       c.mass_scaling_first_step_only = ts->integer("MS1ST") != 0;
       c.dt_max_curve = curve(ts->integer("LCTM"), *ts, "LCTM", false);
+      c.dt2ms_curve = curve(ts->integer("DT2MSLC"), *ts, "DT2MSLC", false);
     }
     if (const Record* bv = d_.first("*CONTROL_BULK_VISCOSITY")) {
       c.q1 = bv->num("Q1") == 0 ? 1.5 : bv->num("Q1");

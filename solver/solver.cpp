@@ -423,7 +423,7 @@ void Solver::internal_forces() {
   si.dt = s_.dt;
   si.time = s_.time;
   // MS1ST: the mass found at t = 0 is kept; later steps add none.
-  si.dt2ms = m_.controls.mass_scaling_first_step_only && s_.cycle > 0 ? 0.0 : m_.controls.dt2ms;
+  si.dt2ms = m_.controls.mass_scaling_first_step_only && s_.cycle > 0 ? 0.0 : m_.controls.dt2ms_at(s_.time);
   si.tssfac = m_.controls.tssfac;
   si.cycle = s_.cycle;
   const std::size_t ns = m_.solids.size();
@@ -546,7 +546,7 @@ void Solver::check_added_mass() {
 
 void Solver::update_masses() {
   // DT2MS > 0 and t = 0 keep the velocities (below), so they need no copy of the old masses.
-  const bool keep_momentum = s_.cycle > 0 && m_.controls.dt2ms < 0;
+  const bool keep_momentum = s_.cycle > 0 && m_.controls.dt2ms_at(s_.time) < 0;
   if (keep_momentum) std::copy(s_.mass.begin(), s_.mass.end(), mass_before_.begin());
   s_.mass = m_.mass;
   double added = 0;

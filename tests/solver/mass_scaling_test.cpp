@@ -131,6 +131,30 @@ TEST(MassScaling, AddedMassKeepsTheMomentum) {
   EXPECT_NEAR(momentum(), p0, 1e-9 * std::fabs(p0));
 }
 
+// DT2MSLC: a curve of |DT2MS| against time that can only raise it. The bar at rest: until t1 the
+// curve (below |DT2MS|) changes nothing, the 4 thin elements take 0.8^2 / 0.5^2 - 1 of their mass;
+// from t1 the target is 1.2 / c, so they take 1.2^2 / 0.5^2 - 1 and the 16 others 1.2^2 - 1.
+TEST(MassScaling, CurveRaisesTheTargetOverTime) {
+  const double t1 = 10 / c, m_thin = rho * 0.5, m1 = rho;
+  const std::string lc = st::curve(7, {{0, 0.5 / c}, {t1, 0.5 / c}, {1.001 * t1, 1.2 / c}, {1, 1.2 / c}});
+  auto head = [&](int lcid) {
+    return fmt::format("*KEYWORD\n*CONTROL_TERMINATION\n{:.17g}\n*CONTROL_TIMESTEP\n{},{},{},{},{:.17g}\n{},{}\n",
+                       1.0, 0.0, 0.9, 0, 0.0, -0.8 / c, 0.0, lcid) +
+           lc;
+  };
+  st::Run plain(bar(20, 4, head(0))), raised(bar(20, 4, head(7)));
+  const double before = 4 * m_thin * (0.64 / 0.25 - 1);
+  EXPECT_NEAR(raised.s().added_mass, before, 1e-9 * m_thin);
+  raised.until(0.9 * t1);
+  plain.until(0.9 * t1);
+  EXPECT_EQ(raised.s().added_mass, plain.s().added_mass);
+  EXPECT_EQ(raised.s().dt, plain.s().dt);
+  raised.until(1.5 * t1);
+  const double after = 4 * m_thin * (1.44 / 0.25 - 1) + 16 * m1 * (1.44 - 1);
+  EXPECT_NEAR(raised.s().added_mass, after, 1e-9 * after);
+  EXPECT_NEAR(raised.s().dt, 0.9 * 1.2 / c, 1e-9 / c);
+}
+
 // The run's messages say where the mass went, per part: the bar's 4 thin elements each gain
 // 0.8^2 / 0.5^2 - 1 = 1.56 times their mass (0.5 rho), 3.12 rho of the part's 8 rho (39 %).
 TEST(MassScaling, MessagesNameTheAddedMassByPart) {
