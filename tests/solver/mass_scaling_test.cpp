@@ -153,6 +153,15 @@ TEST(MassScaling, CurveRaisesTheTargetOverTime) {
   const double after = 4 * m_thin * (1.44 / 0.25 - 1) + 16 * m1 * (1.44 - 1);
   EXPECT_NEAR(raised.s().added_mass, after, 1e-9 * after);
   EXPECT_NEAR(raised.s().dt, 0.9 * 1.2 / c, 1e-9 / c);
+  // A DT2MSLC that names no curve is an input error, not a silently unscaled run.
+  try {
+    st::Run bad(bar(20, 4, head(8)));
+    FAIL() << "expected an error for the missing curve";
+  } catch (const valsalva::solver::ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("*CONTROL_TIMESTEP field DT2MSLC: curve 8 is not a *DEFINE_CURVE"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 // The run's messages say where the mass went, per part: the bar's 4 thin elements each gain
