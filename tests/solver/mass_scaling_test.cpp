@@ -2,6 +2,10 @@
 // is L / c with c^2 = E / rho (nu = 0, at rest: no bulk viscosity), and it grows with sqrt(rho), so
 // reaching a target step T takes the mass m ((T / dt_e)^2 - 1). Scaled elements carry waves at
 // c sqrt(m / (m + added)).
+#include <fstream>
+#include <sstream>
+
+#include "../parser/test_util.hpp"
 #include "solver_util.hpp"
 
 namespace {
@@ -125,4 +129,53 @@ TEST(MassScaling, AddedMassKeepsTheMomentum) {
   r.until(t);
   ASSERT_GT(r.s().added_mass, 1.5 * m0) << "the test needs mass added during the run";
   EXPECT_NEAR(momentum(), p0, 1e-9 * std::fabs(p0));
+}
+
+// DT2MSLC: a curve of |DT2MS| against time that can only raise it. The bar at rest: until t1 the
+// curve (below |DT2MS|) changes nothing, the 4 thin elements take 0.8^2 / 0.5^2 - 1 of their mass;
+// from t1 the target is 1.2 / c, so they take 1.2^2 / 0.5^2 - 1 and the 16 others 1.2^2 - 1.
+TEST(MassScaling, CurveRaisesTheTargetOverTime) {
+  const double t1 = 10 / c, m_thin = rho * 0.5, m1 = rho;
+  const std::string lc = st::curve(7, {{0, 0.5 / c}, {t1, 0.5 / c}, {1.001 * t1, 1.2 / c}, {1, 1.2 / c}});
+  auto head = [&](int lcid) {
+    return fmt::format("*KEYWORD\n*CONTROL_TERMINATION\n{:.17g}\n*CONTROL_TIMESTEP\n{},{},{},{},{:.17g}\n{},{}\n",
+                       1.0, 0.0, 0.9, 0, 0.0, -0.8 / c, 0.0, lcid) +
+           lc;
+  };
+  st::Run plain(bar(20, 4, head(0))), raised(bar(20, 4, head(7)));
+  const double before = 4 * m_thin * (0.64 / 0.25 - 1);
+  EXPECT_NEAR(raised.s().added_mass, before, 1e-9 * m_thin);
+  raised.until(0.9 * t1);
+  plain.until(0.9 * t1);
+  EXPECT_EQ(raised.s().added_mass, plain.s().added_mass);
+  EXPECT_EQ(raised.s().dt, plain.s().dt);
+  raised.until(1.5 * t1);
+  const double after = 4 * m_thin * (1.44 / 0.25 - 1) + 16 * m1 * (1.44 - 1);
+  EXPECT_NEAR(raised.s().added_mass, after, 1e-9 * after);
+  EXPECT_NEAR(raised.s().dt, 0.9 * 1.2 / c, 1e-9 / c);
+  // A DT2MSLC that names no curve is an input error, not a silently unscaled run.
+  try {
+    st::Run bad(bar(20, 4, head(8)));
+    FAIL() << "expected an error for the missing curve";
+  } catch (const valsalva::solver::ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("*CONTROL_TIMESTEP field DT2MSLC: curve 8 is not a *DEFINE_CURVE"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+// The run's messages say where the mass went, per part: the bar's 4 thin elements each gain
+// 0.8^2 / 0.5^2 - 1 = 1.56 times their mass (0.5 rho), 3.12 rho of the part's 8 rho (39 %).
+TEST(MassScaling, MessagesNameTheAddedMassByPart) {
+  vt::TempDir t("ms_parts");
+  const std::string deck = t.file("bar.k", bar(10, 4, controls(1e-6, -0.8 / c)));
+  auto r = vt::run_cli("run " + deck + " --out " + (t.path / "o").string() + " --quiet");
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream f(t.path / "o" / "messages");
+  std::stringstream m;
+  m << f.rdbuf();
+  EXPECT_NE(m.str().find("added mass by part: part 1 (bar) +39 % of its mass (4 of 10 elements; most to element 1, "
+                         "1.56 times its own)\n"),
+            std::string::npos)
+      << m.str();
 }
