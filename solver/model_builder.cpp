@@ -11,6 +11,7 @@
 
 #include "materials/material_axes.hpp"
 #include "solver/model.hpp"
+#include "solver/shell_inertia.hpp"
 
 namespace valsalva::solver {
 
@@ -560,6 +561,9 @@ class Builder {
     const mat::MaterialAxes* ax = b.material->anisotropic() ? b.material->axes() : nullptr;
     if (ax) b.fibre.assign(N * 2, 0);
     const double rho = b.material->density();
+    // Reference transverse shear stiffness and plane-stress membrane modulus E / (1 - nu^2).
+    const double G = b.material->shear_modulus(), K = b.material->bulk_modulus();
+    const double kG = b.shear_factor * G, Em = 4.0 * G * (3.0 * K + G) / (3.0 * K + 4.0 * G);
     for (std::size_t q = 0; q < N; ++q) {
       const std::size_t i = std::min(q, b.count - 1);
       const std::uint32_t e = elems[i];
@@ -613,8 +617,8 @@ class Builder {
       }
       if (q < b.count) {
         const double me = rho * t * area;
-        // Rotational inertia scaled up (A/12 term) so that rotations do not set the time step.
-        const double inertia = me / nn * (t * t / 12.0 + area / 12.0);
+        // Rotational inertia scaled up so that rotations do not set the time step.
+        const double inertia = me / nn * shell_rotary_inertia(X, tri, t, area, kG, Em);
         std::set<std::int32_t> distinct(nodes, nodes + 4);
         for (std::int32_t n : distinct) {
           m_->mass[n] += me / static_cast<double>(distinct.size());

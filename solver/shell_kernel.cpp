@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "solver/kernels.hpp"
+#include "solver/shell_inertia.hpp"
 
 namespace valsalva::solver {
 
@@ -352,7 +353,7 @@ BatchResult shell_batch(const ShellBlock& blk, ShellBlockState& st, std::size_t 
             real ? fl[0][k][l] * e[i][l] + fl[1][k][l] * e[3 + i][l] + fl[2][k][l] * e[6 + i][l] : 0.0;
         mo[(k * 3 + i) * L + l] = real ? ml[0][k][l] * e[i][l] + ml[1][k][l] * e[3 + i][l] : 0.0;
       }
-  // Stable step: (1 + beta) A / longest side, beta = 1 for triangles.
+  // Stable step: L / c, L from shell_step_length().
   double* am = &st.added_mass[b * L];
   const double rho0 = m.density();
   alignas(64) double dts[L], lens[L];
@@ -364,7 +365,7 @@ BatchResult shell_batch(const ShellBlock& blk, ShellBlockState& st, std::size_t 
       const double dx = xl[j][l] - xl[k][l], dy = yl[j][l] - yl[k][l];
       smax = std::max(smax, dx * dx + dy * dy);
     }
-    lens[l] = (1.0 + tri[l]) * A[l] / std::sqrt(smax);
+    lens[l] = shell_step_length(A[l], smax, tri[l]);
     const double me = rho0 * blk.area0[b * L + l] * t0[l];
     const double c2s = c2max[l] * me / (me + am[l]);
     dts[l] = lens[l] / std::sqrt(std::max(c2s, 1e-300));
