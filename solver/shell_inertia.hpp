@@ -25,8 +25,9 @@ inline double shell_step_length(double area, double longest_side_sq, double tri)
 /// and bending (same B acting on the rotations, t^2 / 12 of the membrane stiffness) adds at most
 /// w_m^2 t^2 / (12 alpha). Requiring w_s^2 + w_b^2 <= w_m^2 gives the alpha below; it is never taken
 /// under the classic (t^2 + A) / 12. The ratio kG / Em = SHRF (1 - nu) / 2 is largest at small nu:
-/// with (t^2 + A) / 12 alone, square elements of side 5 t at nu = 0 (SHRF 5/6) have w dt ~ 2.14 > 2
-/// and blow up; at nu = 0.3 they sit at ~1.8 (the membrane's own bound at TSSFAC 0.9).
+/// with (t^2 + A) / 12 alone, a cantilever strip of 5 x 5 x 1 squares (SHRF 5/6, TSSFAC 0.9) has a
+/// largest w dt of 2.14 > 2 at nu = 0 (eigenvalues of the assembled linear system) and blows up; at
+/// nu = 0.3 the shear-rotation mode sits at 1.79, just under the membrane's 1.80.
 inline double shell_rotary_inertia(const double (&X)[4][3], bool tri, double t, double area, double kG, double Em) {
   const double classic = (t * t + area) / 12.0;
   if (!(kG > 0) || !(Em > 0) || !(area > 0)) return classic;
