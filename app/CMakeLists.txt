@@ -6,7 +6,7 @@ if(NOT APP_LIB_SOURCES)
 endif()
 add_library(valsalva_app STATIC ${APP_LIB_SOURCES})
 target_include_directories(valsalva_app PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(valsalva_app PUBLIC valsalva_solver valsalva_valve valsalva_cdb valsalva_parser
+target_link_libraries(valsalva_app PUBLIC valsalva_diagnosis valsalva_solver valsalva_valve valsalva_cdb valsalva_parser
                       CLI11::CLI11 PkgConfig::LUA fmt::fmt Threads::Threads)
 
 # The bundled data (app/data_dir.cpp): <bin>/<this>/ in an install, the source tree for a binary in this
