@@ -67,13 +67,25 @@ std::int64_t IdIndex::find(Id id) const {
     return dense_[static_cast<std::size_t>(k)];
   }
   auto it = std::lower_bound(sorted_.begin(), sorted_.end(), id, [](auto& a, Id v) { return a.first < v; });
-  return (it != sorted_.end() && it->first == id) ? it->second : -1;
+  // Widen before choosing: `cond ? uint32 : -1` is unsigned, and -1 would become 4294967295, an
+  // index every caller takes as found (sparse or empty id sets then hid every missing id).
+  if (it == sorted_.end() || it->first != id) return -1;
+  return static_cast<std::int64_t>(it->second);
 }
 
 // ----- Record ----------------------------------------------------------------------------------
 Id Record::id() const {
   if (!spec || spec->id_field < 0) return 0;
   return static_cast<Id>(values[spec->id_field]);
+}
+
+SourceLoc Record::loc_of(std::string_view field) const {
+  const int i = spec ? spec->field_index(field) : -1;
+  if (i < 0) return loc;
+  int card = 0;
+  spec->field(i, &card);
+  if (card < static_cast<int>(card_line.size()) && card_line[card] != 0) return {loc.file, card_line[card]};
+  return loc;
 }
 
 int Record::index(std::string_view field) const {

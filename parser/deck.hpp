@@ -46,6 +46,10 @@ struct Record {
   std::uint64_t cards_present = 0;  ///< bit c set when card c was read (optional/conditional cards)
   std::vector<std::vector<double>> list;  ///< list-card entries (KeywordSpec::list_card)
   SourceLoc loc;
+  std::vector<std::uint32_t> card_line;  ///< line of each spec card read (0: absent), for loc_of()
+
+  /// Where `field` was read: the line of the card holding it (the record's first line if unknown).
+  SourceLoc loc_of(std::string_view field) const;
 
   Id id() const;
   /// Field value by LS-DYNA name; throws std::out_of_range listing the valid names if unknown.

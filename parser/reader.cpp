@@ -29,6 +29,10 @@ namespace {
 
 constexpr std::size_t kMaxLine = 100000;       // longer lines are not keyword text
 constexpr std::int64_t kMaxId = 9999999999LL;  // the widest id LS-DYNA writes (I10)
+// Node coordinates beyond this are typing errors (a shifted field read as 1e30): at 1e15 a double
+// resolves 0.1 length units, so no mesh could be meant, and one such node makes an element whose
+// time step is ~1e-35 (a run that never ends).
+constexpr double kMaxCoordinate = 1e15;
 constexpr std::int64_t kMaxGenerated = 50000000;  // *_GENERATE ranges beyond this are typos
 
 struct Line {
@@ -806,6 +810,11 @@ class Reader {
                                               v.param_name, p->num));
         return false;
       }
+      if (spec.type == FieldType::Int && std::fabs(v.num) > static_cast<double>(kMaxId)) {
+        error(b.file.index, l.no, fmt::format("{}: parameter &{} = {} is out of range; expected an integer of at "
+                                              "most 10 digits", where(), v.param_name, p->num));
+        return false;
+      }
       return true;
     }
     // An unfilled template placeholder (<name>, <<name>> as LS-OPT and deck templates write them)
@@ -1019,6 +1028,8 @@ class Reader {
         if (!read_card(b, b.cards[pos], cs.fields, fmt, spec.category, static_cast<int>(c) + 1, vals)) ok = false;
         for (int k = 0; k < nf; ++k) store(r, offset + k, vals[k]);
         r.cards_present |= (1ull << c);
+        r.card_line.resize(spec.cards.size(), 0);
+        r.card_line[c] = b.cards[pos].no;
         offset += nf;
         ++pos;
       }
@@ -1176,11 +1187,20 @@ class Reader {
                                                 fmt == CardFormat::Long ? 20 : (fmt == CardFormat::I10 ? 10 : 8)));
           continue;
         }
-        const int tc = static_cast<int>(v[4].num), rc = static_cast<int>(v[5].num);
-        if (tc < 0 || tc > 7 || rc < 0 || rc > 7) {
+        bool far = false;
+        for (int c = 1; c <= 3 && !far; ++c)
+          if (std::fabs(v[c].num) > kMaxCoordinate) {
+            error(b.file.index, l.no, fmt::format("*NODE card 1 field {}: {:g} is out of range; expected a coordinate "
+                                                  "of magnitude at most {:g}", fields[c].name, v[c].num,
+                                                  kMaxCoordinate));
+            far = true;
+          }
+        if (far) continue;
+        if (v[4].num < 0 || v[4].num > 7 || v[5].num < 0 || v[5].num > 7) {
           error(b.file.index, l.no, "*NODE card 1 fields TC/RC: expected constraint codes 0 to 7");
           continue;
         }
+        const int tc = static_cast<int>(v[4].num), rc = static_cast<int>(v[5].num);
         push_node(static_cast<Id>(v[0].num), {v[1].num, v[2].num, v[3].num}, tc, rc, {b.file.index, l.no});
       }
     }
@@ -1201,7 +1221,7 @@ class Reader {
     if (!column_int(t, 0, wi, id) || id <= 0 || id > kMaxId) return false;
     double x[3] = {0, 0, 0};
     for (int k = 0; k < 3; ++k)
-      if (!column_real(t, wi + k * wr, wr, x[k])) return false;
+      if (!column_real(t, wi + k * wr, wr, x[k]) || !(std::fabs(x[k]) <= kMaxCoordinate)) return false;
     std::int64_t tc = 0, rc = 0;
     if (!column_int(t, wi + 3 * wr, wc, tc) || tc < 0 || tc > 7) return false;
     if (!column_int(t, wi + 3 * wr + wc, wc, rc) || rc < 0 || rc > 7) return false;
@@ -1372,6 +1392,9 @@ class Reader {
     Shells& s = deck_.shells;
     s.id.reserve(s.id.size() + lines.size());
     std::size_t k = 0;
+    std::size_t blank_n4 = 0;
+    std::uint32_t first_blank_n4 = 0;
+    Id first_blank_n4_id = 0;
     while (k < lines.size()) {
       const Line& l = lines[k];
       if ((k & 0xffff) == 0) b.file.release_before(l.text.data());
@@ -1404,13 +1427,24 @@ class Reader {
       if (!element_ids_ok(b, l, ids[0], ids[1])) continue;
       s.id.push_back(ids[0]);
       s.pid.push_back(ids[1]);
-      // A triangle may leave N4 blank.
+      // LS-DYNA writes a triangle as N4 = N3. A blank N4 is read the same way, but said (a card that
+      // lost its last field would otherwise become a triangle silently).
+      if (ids[5] == 0 && ids[4] != 0 && blank_n4++ == 0) {
+        first_blank_n4 = l.no;
+        first_blank_n4_id = ids[0];
+      }
       s.n.push_back({ids[2], ids[3], ids[4], ids[5] ? ids[5] : ids[4]});
       s.loc.push_back({b.file.index, l.no});
       s.extra.push_back(kind);
       s.thick.push_back({t[0], t[1], t[2], t[3]});
       s.beta.push_back(t[4]);
     }
+    if (blank_n4)
+      warning(b.file.index, first_blank_n4,
+              fmt::format("{} element {}: N4 is blank; read as a triangle (N4 = N3, as LS-DYNA writes triangles){}",
+                          b.kw.name, first_blank_n4_id,
+                          blank_n4 > 1 ? fmt::format(", and {} more elements of this block", blank_n4 - 1)
+                                       : std::string()));
   }
 
   void read_beams(Block& b, CardFormat fmt) {

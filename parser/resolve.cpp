@@ -353,18 +353,19 @@ class Resolver {
         const std::string who = fmt::format("{}{}", r.keyword, r.id() ? fmt::format(" {}", r.id()) : std::string());
         if (id == 0) {
           if (ref.required)
-            err(r.loc, fmt::format("{} field {}: missing; expected the id of a {}", who, ref.field, target_name(t)));
+            err(r.loc_of(ref.field),
+                fmt::format("{} field {}: missing; expected the id of a {}", who, ref.field, target_name(t)));
           continue;
         }
         // Negative curve ids name *DEFINE_FUNCTION in some fields; negative set ids are not ids.
         const Id look = (t == Target::Curve) ? std::llabs(id) : id;
         use(t, look);
-        if (!exists(t, look)) missing(r.loc, who, ref.field, t, look);
+        if (!exists(t, look)) missing(r.loc_of(ref.field), who, ref.field, t, look);
       }
       if (r.spec->name == "*MAT_HEART_TISSUE") {
         const double aopt = v(r, "AOPT");
         if (aopt < 0 && !exists(Target::CoordSys, static_cast<Id>(-aopt)))
-          missing(r.loc, fmt::format("{} {}", r.keyword, r.id()), "AOPT", Target::CoordSys, static_cast<Id>(-aopt));
+          missing(r.loc_of("AOPT"), fmt::format("{} {}", r.keyword, r.id()), "AOPT", Target::CoordSys, static_cast<Id>(-aopt));
       }
       if (r.spec->category == Category::Contact) contact(r);
       if (r.spec->name.rfind("*DATABASE_HISTORY_", 0) == 0) history(r);
@@ -380,11 +381,11 @@ class Resolver {
       if (id == 0) {
         // Single-surface contacts may leave SURFA = 0 (all parts) and always leave SURFB = 0.
         if (std::string_view(id_f) == "SURFA" && r.spec->name != "*CONTACT_AUTOMATIC_SINGLE_SURFACE")
-          err(r.loc, fmt::format("{} field {}: missing; expected the id of a {}", who, id_f, target_name(t)));
+          err(r.loc_of(id_f), fmt::format("{} field {}: missing; expected the id of a {}", who, id_f, target_name(t)));
         continue;
       }
       use(t, id);
-      if (!exists(t, id)) missing(r.loc, who, id_f, t, id);
+      if (!exists(t, id)) missing(r.loc_of(id_f), who, id_f, t, id);
     }
   }
 

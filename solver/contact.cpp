@@ -29,13 +29,15 @@ Globals globals(const deck::Deck& d, std::vector<std::string>* warnings) {
   auto where = d.location(r->loc);
   if (r->num("SLSFAC") > 0) g.slsfac = r->num("SLSFAC");
   if (r->num("SLSFAC") < 0)
-    throw ModelError(where, "*CONTROL_CONTACT field SLSFAC < 0 (a curve) is not supported; expected a factor > 0");
+    throw ModelError(where, "*CONTROL_CONTACT field SLSFAC < 0 (a curve) is not supported; expected a factor > 0",
+                     ModelError::Kind::Unsupported);
   g.shlthk = static_cast<int>(r->integer("SHLTHK"));
   g.penopt = static_cast<int>(r->integer("PENOPT"));
   if (g.penopt < 0 || g.penopt > 3)
     throw ModelError(where, fmt::format("*CONTROL_CONTACT field PENOPT = {} is not implemented; expected 0 or 1 "
                                         "(smaller of node and segment stiffness), 2 (segment) or 3 (node)",
-                                        g.penopt));
+                                        g.penopt),
+                     ModelError::Kind::Unsupported);
   g.ssthk = static_cast<int>(r->integer("SSTHK"));
   g.ignore = static_cast<int>(r->integer("IGNORE"));
   (void)warnings;
@@ -70,6 +72,9 @@ class Reader {
  public:
   Reader(const deck::Deck& d, const Record& r) : r_(r), where_(d.location(r.loc)) {}
   [[noreturn]] void fail(const std::string& msg) const { throw ModelError(where_, r_.keyword + " " + msg); }
+  [[noreturn]] void unsupported(const std::string& msg) const {
+    throw ModelError(where_, r_.keyword + " " + msg, ModelError::Kind::Unsupported);
+  }
   double num(const char* f) const { return r_.num(f); }
   int integer(const char* f) const { return static_cast<int>(r_.integer(f)); }
   bool given(const char* f) const { return r_.is_given(f); }
@@ -104,26 +109,26 @@ void build_contacts(const deck::Deck& deck, Model& model, std::vector<std::strin
     else if (name == "*CONTACT_NODES_TO_SURFACE" || name == "*CONTACT_AUTOMATIC_NODES_TO_SURFACE")
       o.kind = contact::PenaltyOptions::Kind::NodesToSurface;
     else
-      in.fail("is read but not solved; run solves *CONTACT_AUTOMATIC_SINGLE_SURFACE, "
+      in.unsupported("is read but not solved; run solves *CONTACT_AUTOMATIC_SINGLE_SURFACE, "
               "*CONTACT_(AUTOMATIC_)SURFACE_TO_SURFACE and *CONTACT_(AUTOMATIC_)NODES_TO_SURFACE");
 
     // Card 1.
     if (in.integer("SABOXID") != 0 || in.integer("SBBOXID") != 0)
-      in.fail("fields SABOXID/SBBOXID: boxes limiting the surfaces are not supported; expected 0");
+      in.unsupported("fields SABOXID/SBBOXID: boxes limiting the surfaces are not supported; expected 0");
     // Card 2.
     o.fs = in.num("FS");
     o.fd = in.num("FD");
     o.dc = in.num("DC");
     o.vdc = in.num("VDC");
     if (o.fs < 0 || o.fs == 2)
-      in.fail(fmt::format("field FS = {}: friction from *PART_CONTACT or a table is not supported; expected a "
+      in.unsupported(fmt::format("field FS = {}: friction from *PART_CONTACT or a table is not supported; expected a "
                           "static coefficient >= 0", o.fs));
     if (o.fd < 0 || o.dc < 0 || o.vdc < 0)
       in.fail("fields FD, DC, VDC: expected values >= 0");
     if (in.num("VC") != 0)
-      in.fail(fmt::format("field VC = {}: the viscous friction limit is not implemented; expected 0", in.num("VC")));
+      in.unsupported(fmt::format("field VC = {}: the viscous friction limit is not implemented; expected 0", in.num("VC")));
     if (in.integer("PENCHK") != 0)
-      in.fail(fmt::format("field PENCHK = {}: the small-penetration check is not implemented; expected 0",
+      in.unsupported(fmt::format("field PENCHK = {}: the small-penetration check is not implemented; expected 0",
                           in.integer("PENCHK")));
     o.birth = in.num("BT");
     o.death = in.num("DT") == 0 ? 1e20 : in.num("DT");
@@ -135,11 +140,11 @@ void build_contacts(const deck::Deck& deck, Model& model, std::vector<std::strin
     if (sfs <= 0 || sfm <= 0 || sfst <= 0 || sfmt <= 0 || o.fsf < 0)
       in.fail("fields SFSA, SFSB, SFSAT, SFSBT: expected scale factors > 0 (FSF >= 0)");
     if (sst < 0 || mst < 0)
-      in.fail("fields SAST/SBST < 0 are not supported; expected a contact thickness >= 0 (0: from the shells)");
+      in.unsupported("fields SAST/SBST < 0 are not supported; expected a contact thickness >= 0 (0: from the shells)");
     // Card A.
     o.soft = in.integer("SOFT");
     if (o.soft != 0 && o.soft != 1)
-      in.fail(fmt::format("field SOFT = {} is not implemented; supported: 0 (stiffness from the bulk modulus) and 1 "
+      in.unsupported(fmt::format("field SOFT = {} is not implemented; supported: 0 (stiffness from the bulk modulus) and 1 "
                           "(soft constraint: also from nodal mass and time step)",
                           o.soft));
     o.sofscl = in.num("SOFSCL") > 0 ? in.num("SOFSCL") : 0.1;
@@ -165,7 +170,7 @@ void build_contacts(const deck::Deck& deck, Model& model, std::vector<std::strin
     o.fricsf = in.num("FRICSF") > 0 ? in.num("FRICSF") : 1.0;
     for (const Fixed& f : kFixed)
       if (in.given(f.field) && in.num(f.field) != f.def)
-        in.fail(fmt::format("field {} = {}: {} is not implemented; expected {}", f.field, in.num(f.field), f.what,
+        in.unsupported(fmt::format("field {} = {}: {} is not implemented; expected {}", f.field, in.num(f.field), f.what,
                             f.def));
     o.penopt = g.penopt;
 

@@ -83,7 +83,9 @@ struct SurfaceBuilder::Impl {
       for (std::uint32_t q = 0; q < m.shells[b].count; ++q) shell_of[m.shells[b].ids[q]] = {static_cast<int>(b), q};
   }
 
-  [[noreturn]] void fail(const Record& r, const std::string& msg) const { throw ModelError(d.location(r.loc), msg); }
+  [[noreturn]] void fail(const Record& r, const std::string& msg, ModelError::Kind kind = ModelError::Kind::Input) const {
+    throw ModelError(d.location(r.loc), msg, kind);
+  }
 
   std::array<double, 3> x0(std::int32_t n) const { return {m.x0[n], m.y0[n], m.z0[n]}; }
 
@@ -283,7 +285,8 @@ struct SurfaceBuilder::Impl {
     if (!set) fail(r, fmt::format("{} field {}: {} set {} is not defined", r.keyword, sp.field, what, sp.id));
     if (set->unsupported)
       fail(r, fmt::format("{} field {}: {} set {} is defined by {}, which run does not expand", r.keyword, sp.field,
-                          what, sp.id, set->keyword));
+                          what, sp.id, set->keyword),
+           ModelError::Kind::Unsupported);
     return *set;
   }
 
@@ -397,7 +400,8 @@ Surface SurfaceBuilder::build(const Record& r, const SurfaceSpec& sp, const Surf
     default:
       p_->fail(r, fmt::format("{} field {}TYP = {} is not supported; expected 0 (segment set), 1 (shell set), 2 "
                               "(part set), 3 (part), 4 (node set, tracked side) or 5 (all parts)",
-                              r.keyword, sp.field, sp.type));
+                              r.keyword, sp.field, sp.type),
+               ModelError::Kind::Unsupported);
   }
   if (s.seg.empty())
     p_->fail(r, fmt::format("{} field {}: the surface ({} {}) has no segments (no shells, no free solid faces)",

@@ -25,9 +25,16 @@ static_assert(kLanes <= mat::kBatch, "material batches must hold a whole element
 
 /// A problem with the model (not the deck syntax), with the deck location it comes from.
 struct ModelError : std::runtime_error {
-  ModelError(std::string where, const std::string& what)
-      : std::runtime_error(where.empty() ? what : where + ": error: " + what), location(std::move(where)) {}
+  enum class Kind : std::uint8_t {
+    Input,        ///< the deck is wrong (a range, a reference, a shape): check reports it as an error
+    Unsupported,  ///< valid input that run does not solve (a keyword, material, formulation, option)
+    Incomplete,   ///< not a whole job (an include fragment: no *CONTROL_TERMINATION, no elements)
+  };
+  ModelError(std::string where, const std::string& what, Kind kind = Kind::Input)
+      : std::runtime_error(where.empty() ? what : where + ": error: " + what), location(std::move(where)),
+        kind(kind) {}
   std::string location;
+  Kind kind = Kind::Input;
 };
 
 /// A load curve, ready for evaluation (scale and offset applied by eval()).
@@ -244,5 +251,11 @@ struct Model {
 /// `warnings` (if given) receives what the builder noticed but accepted (e.g. 10-node tetrahedra
 /// solved as 4-node ones).
 std::unique_ptr<Model> build_model(const deck::Deck& deck, std::vector<std::string>* warnings = nullptr);
+
+/// build_model() without exceptions, for `valsalva check` and `valsalva run` alike (one path, so
+/// check reports everything run refuses before cycle 1, in the same words): null with `error` set
+/// to "file:line: error: what" when the deck cannot be run, and `kind` (if given) to why.
+std::unique_ptr<Model> try_build_model(const deck::Deck& deck, std::vector<std::string>& warnings,
+                                       std::string& error, ModelError::Kind* kind = nullptr);
 
 }  // namespace valsalva::solver

@@ -95,7 +95,7 @@ class Builder {
     parts_and_materials();
     solid_blocks();
     shell_blocks();
-    if (m_->solids.empty() && m_->shells.empty()) fail({}, "the deck has no solid or shell elements to solve");
+    if (m_->solids.empty() && m_->shells.empty()) incomplete("the deck has no solid or shell elements to solve");
     gather_lists();
     check_masses();
     rigid_bodies();
@@ -114,11 +114,20 @@ class Builder {
   [[noreturn]] void fail(deck::SourceLoc loc, const std::string& msg) const {
     throw ModelError(loc.line ? d_.location(loc) : std::string(), msg);
   }
+  /// A valid deck asking for what run does not solve (check warns; run refuses).
+  [[noreturn]] void unsupported(deck::SourceLoc loc, const std::string& msg) const {
+    throw ModelError(loc.line ? d_.location(loc) : std::string(), msg, ModelError::Kind::Unsupported);
+  }
+  /// Not a whole job, e.g. an include fragment (check warns; run refuses).
+  [[noreturn]] void incomplete(const std::string& msg) const {
+    throw ModelError({}, msg, ModelError::Kind::Incomplete);
+  }
   std::string where(const Record& r) const { return d_.location(r.loc); }
 
   std::int32_t node(Id id, deck::SourceLoc loc, const std::string& who) const {
     const auto i = d_.node_index(id);
-    if (i < 0) fail(loc, fmt::format("{}: node {} is not defined", who, id));
+    // The range check too: the builder never indexes the node arrays with an unchecked value.
+    if (i < 0 || static_cast<std::size_t>(i) >= d_.nodes.size()) fail(loc, fmt::format("{}: node {} is not defined", who, id));
     return static_cast<std::int32_t>(i);
   }
 
@@ -128,11 +137,11 @@ class Builder {
       return nullptr;
     }
     if (id < 0)
-      fail(r.loc, fmt::format("{} field {} = {}: *DEFINE_FUNCTION curves are not supported by run; expected a "
+      unsupported(r.loc, fmt::format("{} field {} = {}: *DEFINE_FUNCTION curves are not supported by run; expected a "
                               "*DEFINE_CURVE id", r.keyword, field, id));
     auto it = curve_index_.find(id);
     if (it == curve_index_.end())
-      fail(r.loc, fmt::format("{} field {}: curve {} is not a *DEFINE_CURVE (run reads only those)", r.keyword, field,
+      unsupported(r.loc, fmt::format("{} field {}: curve {} is not a *DEFINE_CURVE (run reads only those)", r.keyword, field,
                               id));
     return &m_->curves[it->second];
   }
@@ -141,7 +150,7 @@ class Builder {
     const deck::Set* s = d_.set(k, id);
     if (!s) fail(r.loc, fmt::format("{} field {}: {} set {} is not defined", r.keyword, field, set_kind_name(k), id));
     if (s->unsupported)
-      fail(r.loc, fmt::format("{} field {}: set {} is defined by {}, which run does not expand", r.keyword, field, id,
+      unsupported(r.loc, fmt::format("{} field {}: set {} is defined by {}, which run does not expand", r.keyword, field, id,
                               s->keyword));
     return *s;
   }
@@ -164,7 +173,7 @@ class Builder {
     if (!bad.empty()) {
       std::string list;
       for (const auto& b : bad) list += "\n  " + b;
-      fail({}, "run cannot solve this deck; these keywords change the physics and are not supported:" + list);
+      unsupported({}, "run cannot solve this deck; these keywords change the physics and are not supported:" + list);
     }
   }
 
@@ -199,7 +208,7 @@ class Builder {
   void controls() {
     Controls& c = m_->controls;
     const Record* term = d_.first("*CONTROL_TERMINATION");
-    if (!term) fail({}, "the deck has no *CONTROL_TERMINATION: expected ENDTIM, the end time of the run");
+    if (!term) incomplete("the deck has no *CONTROL_TERMINATION: expected ENDTIM, the end time of the run");
     c.end_time = term->num("ENDTIM");
     c.end_cycle = term->integer("ENDCYC");
     c.dt_min_factor = term->num("DTMIN");
@@ -209,7 +218,7 @@ class Builder {
     if (const Record* ts = d_.first("*CONTROL_TIMESTEP")) {
       c.dt_init = ts->num("DTINIT");
       c.tssfac = ts->num("TSSFAC") == 0 ? 0.9 : ts->num("TSSFAC");
-      if (c.tssfac < 0) fail(ts->loc, "*CONTROL_TIMESTEP field TSSFAC < 0 (a curve) is not supported by run");
+      if (c.tssfac < 0) unsupported(ts->loc, "*CONTROL_TIMESTEP field TSSFAC < 0 (a curve) is not supported by run");
       c.isdo = static_cast<int>(ts->num("ISDO"));
       c.dt2ms = ts->num("DT2MS");
       c.mass_scaling_first_step_only = ts->integer("MS1ST") != 0;
@@ -230,7 +239,7 @@ class Builder {
     std::map<std::pair<Id, Id>, int> mat_of;  // (MID, EOSID) -> material index
     for (Id pid : used) {
       const Record* p = d_.part(pid);
-      if (!p) fail({}, fmt::format("part {} is defined by a keyword run does not read ({})", pid,
+      if (!p) unsupported({}, fmt::format("part {} is defined by a keyword run does not read ({})", pid,
                                    d_.unsupported_definition(Category::Part, pid)
                                        ? d_.unsupported_definition(Category::Part, pid)->keyword_line
                                        : "unknown"));
@@ -240,13 +249,13 @@ class Builder {
         const deck::RawBlock* raw = d_.unsupported_definition(Category::Material, mid);
         std::string impl;
         for (const auto& k : mat::implemented_material_keywords()) impl += (impl.empty() ? "" : ", ") + k;
-        fail(p->loc, fmt::format("*PART {} uses material {} ({}), which run does not implement; implemented: {}", pid,
+        unsupported(p->loc_of("MID"), fmt::format("*PART {} uses material {} ({}), which run does not implement; implemented: {}", pid,
                                  mid, raw ? raw->keyword_line : std::string("?"), impl));
       }
       const Record* er = nullptr;
       if (eos) {
         er = d_.eos(eos);
-        if (!er) fail(p->loc, fmt::format("*PART {} uses equation of state {} ({}), which run does not implement", pid,
+        if (!er) unsupported(p->loc_of("EOSID"), fmt::format("*PART {} uses equation of state {} ({}), which run does not implement", pid,
                                           eos, d_.unsupported_definition(Category::Eos, eos)
                                                    ? d_.unsupported_definition(Category::Eos, eos)->keyword_line
                                                    : "?"));
@@ -265,7 +274,7 @@ class Builder {
         mat_of[key] = mi;
       }
       if (m_->materials[mi]->rigid() && p->spec->name != "*PART")
-        fail(p->loc, fmt::format("{} {}: the mass properties of its cards are not used yet; a rigid part takes its "
+        unsupported(p->loc, fmt::format("{} {}: the mass properties of its cards are not used yet; a rigid part takes its "
                                  "mass and inertia from its elements (give it as *PART)", p->spec->name, pid));
       Part part;
       part.id = pid;
@@ -288,7 +297,8 @@ class Builder {
     }
     if (const Id hg = part.integer("HGID")) {
       const Record* h = d_.hourglass(hg);
-      if (!h) fail(part.loc, fmt::format("*PART {} field HGID: *HOURGLASS {} is not defined", part.id(), hg));
+      if (!h)
+        fail(part.loc_of("HGID"), fmt::format("*PART {} field HGID: *HOURGLASS {} is not defined", part.id(), hg));
       ihq = h->integer("IHQ") == 0 ? 1 : static_cast<int>(h->integer("IHQ"));
       if (h->is_given("QM")) qm = h->num("QM");
       if (h->is_given("Q1")) q1 = h->num("Q1");
@@ -300,7 +310,7 @@ class Builder {
       case 4: case 5: type = HourglassType::StiffnessFB; break;
       case 6: case 7: type = HourglassType::AssumedStrain; break;
       default:
-        fail(part.loc, fmt::format("*PART {}: hourglass type IHQ = {} is not implemented; expected 1 to 7", part.id(),
+        unsupported(part.loc, fmt::format("*PART {}: hourglass type IHQ = {} is not implemented; expected 1 to 7", part.id(),
                                    ihq));
     }
   }
@@ -330,7 +340,7 @@ class Builder {
       int form;
       if (tet) {
         if (elform != 1 && elform != 2 && elform != 10 && elform != 13 && elform != 16 && elform != 17 && elform != 0)
-          fail(sec->loc, fmt::format("*SECTION_SOLID {} ELFORM {} for tetrahedra: expected 1, 2, 10, 13, 16 or 17",
+          unsupported(sec->loc, fmt::format("*SECTION_SOLID {} ELFORM {} for tetrahedra: expected 1, 2, 10, 13, 16 or 17",
                                      sec->id(), elform));
         if (tet10 && !tet10_warned_) {
           warn(fmt::format("{}: 10-node tetrahedra are solved as 4-node tetrahedra (corner nodes)", where(*sec)));
@@ -342,7 +352,7 @@ class Builder {
       } else if (elform == 2) {
         form = static_cast<int>(SolidBlock::Form::Hex2);
       } else {
-        fail(sec->loc, fmt::format("*SECTION_SOLID {} ELFORM {} is not implemented by run; expected 1 (one point, "
+        unsupported(sec->loc, fmt::format("*SECTION_SOLID {} ELFORM {} is not implemented by run; expected 1 (one point, "
                                    "hourglass control) or 2 (selective reduced){}",
                                    sec->id(), elform,
                                    (elform == 11 || elform == 12 || elform == 5 || elform == 6 || elform == 7)
@@ -529,10 +539,10 @@ class Builder {
     const Record& prec = *d_.part(part.id);
     const Record* sec = d_.section(prec.integer("SECID"));
     if (!sec || sec->spec->name != "*SECTION_SHELL")
-      fail(prec.loc, fmt::format("*PART {}: shells need a *SECTION_SHELL (SECID {})", part.id, prec.integer("SECID")));
+      fail(prec.loc_of("SECID"), fmt::format("*PART {}: shells need a *SECTION_SHELL (SECID {})", part.id, prec.integer("SECID")));
     const int elform = static_cast<int>(sec->num("ELFORM"));
     if (elform != 2 && elform != 0)
-      fail(sec->loc, fmt::format("*SECTION_SHELL {} ELFORM {} is not implemented by run; expected 2 "
+      unsupported(sec->loc, fmt::format("*SECTION_SHELL {} ELFORM {} is not implemented by run; expected 2 "
                                  "(Belytschko-Lin-Tsai)", sec->id(), elform));
     ShellBlock b;
     b.part = pi;
@@ -542,7 +552,7 @@ class Builder {
     b.shear_factor = sec->num("SHRF") == 0 ? 1.0 : sec->num("SHRF");
     b.nip = sec->integer("NIP") == 0 ? 2 : static_cast<int>(sec->integer("NIP"));
     if (static_cast<int>(sec->num("QR/IRID")) != 0)
-      fail(sec->loc, fmt::format("*SECTION_SHELL {} QR/IRID: only Gauss integration (0) is implemented", sec->id()));
+      unsupported(sec->loc, fmt::format("*SECTION_SHELL {} QR/IRID: only Gauss integration (0) is implemented", sec->id()));
     if (const Record* cs = d_.first("*CONTROL_SHELL")) b.thickness_update = cs->integer("ISTUPD") == 1 ||
                                                                            cs->integer("ISTUPD") == 4;
     gauss(b.nip, b.gauss_z, b.gauss_w);
@@ -689,7 +699,7 @@ class Builder {
       const std::string& k = r->spec->name;
       if (k != "*BOUNDARY_SPC_NODE" && k != "*BOUNDARY_SPC_SET") continue;
       if (r->integer("CID") != 0)
-        fail(r->loc, fmt::format("{} field CID = {}: constraints in a local coordinate system are not supported yet; "
+        unsupported(r->loc, fmt::format("{} field CID = {}: constraints in a local coordinate system are not supported yet; "
                                  "expected 0 (global) — use *RIGIDWALL_PLANAR for sliding on an inclined plane",
                                  r->keyword, r->integer("CID")));
       std::uint8_t bits = 0;
@@ -797,7 +807,7 @@ class Builder {
         if (!(len > 0)) fail(v->loc, "*DEFINE_VECTOR: head and tail coincide; expected a direction");
         for (int c = 0; c < 3; ++c) pm.direction[c] = dvec[c] / len;
       } else if (vid < 0) {
-        fail(r->loc, fmt::format("{} field VID < 0 (local coordinate system) is not supported yet", r->keyword));
+        unsupported(r->loc, fmt::format("{} field VID < 0 (local coordinate system) is not supported yet", r->keyword));
       }
       if (k == "*BOUNDARY_PRESCRIBED_MOTION_RIGID") {
         rigid_motion(*r, std::move(pm));
@@ -861,7 +871,7 @@ class Builder {
         p.scale = r->num("SF");
         p.arrival = r->num("AT");
         if (k == "*LOAD_SEGMENT") {
-          if (r->integer("N5") != 0) fail(r->loc, "*LOAD_SEGMENT: quadratic segments (N5..N8) are not supported");
+          if (r->integer("N5") != 0) unsupported(r->loc, "*LOAD_SEGMENT: quadratic segments (N5..N8) are not supported");
           p.segments.push_back(segment({static_cast<Id>(r->num("N1")), static_cast<Id>(r->num("N2")),
                                         static_cast<Id>(r->num("N3")), static_cast<Id>(r->num("N4"))},
                                        *r));
@@ -890,7 +900,7 @@ class Builder {
           fail(r->loc, fmt::format("{} field DOF = {}: expected 1-3 force x, y, z or 4-6 moment x, y, z", r->keyword,
                                    nl.dof));
         if (r->integer("CID") != 0 || r->integer("M1") != 0)
-          fail(r->loc, fmt::format("{}: local (CID) and follower (M1-M3) loads are not supported yet", r->keyword));
+          unsupported(r->loc, fmt::format("{}: local (CID) and follower (M1-M3) loads are not supported yet", r->keyword));
         nl.curve = curve(r->integer("LCID"), *r, "LCID");
         nl.scale = r->num("SF");
         if (k == "*LOAD_NODE_POINT")
@@ -903,7 +913,7 @@ class Builder {
         bl.axis = k.back() - 'X';
         bl.curve = curve(r->integer("LCID"), *r, "LCID");
         bl.scale = r->num("SF");
-        if (r->integer("CID") != 0) fail(r->loc, fmt::format("{} field CID: local systems are not supported", k));
+        if (r->integer("CID") != 0) unsupported(r->loc, fmt::format("{} field CID: local systems are not supported", k));
         m_->body_loads.push_back(bl);
       }
     }
@@ -920,7 +930,7 @@ class Builder {
       ensure();
       if (k == "*INITIAL_VELOCITY") {
         if (r->integer("BOXID") != 0 || r->integer("ICID") != 0)
-          fail(r->loc, "*INITIAL_VELOCITY: BOXID and ICID are not supported yet");
+          unsupported(r->loc, "*INITIAL_VELOCITY: BOXID and ICID are not supported yet");
         std::vector<std::int32_t> nodes;
         if (r->integer("NSID") == 0) {
           nodes.resize(nn);
@@ -937,7 +947,7 @@ class Builder {
                                           r->num("VXRE"), r->num("VYRE"), r->num("VZRE")};
         for (auto n : nodes) iv[n] = exempt.count(n) ? ve : v;
       } else if (k == "*INITIAL_VELOCITY_NODE") {
-        if (r->integer("ICID") != 0) fail(r->loc, "*INITIAL_VELOCITY_NODE: ICID is not supported yet");
+        if (r->integer("ICID") != 0) unsupported(r->loc, "*INITIAL_VELOCITY_NODE: ICID is not supported yet");
         const auto n = node(r->integer("NID"), r->loc, r->keyword);
         iv[n] = {r->num("VX"), r->num("VY"), r->num("VZ"), r->num("VXR"), r->num("VYR"), r->num("VZR")};
       } else if (k == "*INITIAL_VELOCITY_GENERATION") {
@@ -986,9 +996,9 @@ class Builder {
   void walls() {
     for (const Record* r : d_.of(Category::Rigidwall)) {
       RigidWall w;
-      if (r->integer("BOXID") != 0) fail(r->loc, fmt::format("{}: BOXID is not supported yet", r->keyword));
+      if (r->integer("BOXID") != 0) unsupported(r->loc, fmt::format("{}: BOXID is not supported yet", r->keyword));
       if (r->num("FRIC") != 0)
-        fail(r->loc, fmt::format("{} field FRIC = {}: only frictionless walls (0) are implemented", r->keyword,
+        unsupported(r->loc, fmt::format("{} field FRIC = {}: only frictionless walls (0) are implemented", r->keyword,
                                  r->num("FRIC")));
       std::set<std::int32_t> exempt;
       if (r->integer("NSIDEX") != 0)
@@ -1041,7 +1051,7 @@ class Builder {
       for (int i = 0; i < 6; ++i) any = any || g->num(f[i]) != 0;
       for (int i = 0; i < 6; ++i) d.scale[i] = any ? g->num(f[i]) : 1.0;
       if (d.any() && !m_->rigid_bodies.empty())
-        fail(g->loc, "*DAMPING_GLOBAL: damping of rigid bodies is not implemented and this deck has rigid parts");
+        unsupported(g->loc, "*DAMPING_GLOBAL: damping of rigid bodies is not implemented and this deck has rigid parts");
     }
     for (const Record* r : d_.of(Category::Damping)) {
       const std::string& k = r->spec->name;
@@ -1060,7 +1070,7 @@ class Builder {
         auto it = part_index_.find(pid);
         if (it == part_index_.end()) continue;  // a part without elements has no nodes to damp
         if (m_->materials[m_->parts[it->second].material]->rigid())
-          fail(r->loc, fmt::format("{}: part {} is rigid; damping of rigid bodies is not implemented", k, pid));
+          unsupported(r->loc, fmt::format("{}: part {} is rigid; damping of rigid bodies is not implemented", k, pid));
         d.parts.push_back({it->second, curve(r->integer("LCID"), *r, "LCID"), r->num("SF"), dir});
       }
     }
@@ -1120,7 +1130,7 @@ class Builder {
             elems.push_back(id);
           for (Id e : elems) {
             auto it = map.find(e);
-            if (it == map.end()) fail(r->loc, fmt::format("{}: element {} is not solved", r->keyword, e));
+            if (it == map.end()) unsupported(r->loc, fmt::format("{}: element {} is not solved", r->keyword, e));
             out.push_back(it->second);
           }
         }
@@ -1148,6 +1158,21 @@ std::unique_ptr<Model> build_model(const deck::Deck& deck, std::vector<std::stri
   auto m = b.build();
   if (warnings) *warnings = b.warnings;
   return m;
+}
+
+std::unique_ptr<Model> try_build_model(const deck::Deck& deck, std::vector<std::string>& warnings,
+                                       std::string& error, ModelError::Kind* kind) {
+  if (kind) *kind = ModelError::Kind::Input;
+  try {
+    return build_model(deck, &warnings);
+  } catch (const ModelError& e) {
+    error = e.what();
+    if (kind) *kind = e.kind;
+    if (error.find("error:") == std::string::npos) error = "error: " + error;
+  } catch (const std::exception& e) {
+    error = std::string("error: ") + e.what();
+  }
+  return nullptr;
 }
 
 }  // namespace valsalva::solver

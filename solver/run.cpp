@@ -76,20 +76,11 @@ RunResult run_deck(const deck::Deck& deck, const RunOptions& opt) {
     log.line(fmt::format("valsalva run: {} ({})", opt.deck_path.empty() ? deck.title : opt.deck_path, date));
   }
 
-  std::unique_ptr<Model> model;
-  try {
-    std::vector<std::string> warnings;
-    model = build_model(deck, &warnings);
-    for (const auto& w : warnings) log.line("warning: " + w);
-  } catch (const ModelError& e) {
+  std::vector<std::string> warnings;
+  std::unique_ptr<Model> model = try_build_model(deck, warnings, res.message);
+  for (const auto& w : warnings) log.line("warning: " + w);
+  if (!model) {
     res.status = 2;
-    res.message = e.what();
-    if (res.message.find("error:") == std::string::npos) res.message = "error: " + res.message;
-    log.line(res.message);
-    return res;
-  } catch (const std::exception& e) {
-    res.status = 2;
-    res.message = std::string("error: ") + e.what();
     log.line(res.message);
     return res;
   }

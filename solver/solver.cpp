@@ -186,8 +186,29 @@ bool Solver::initialize() {
              fmt::format("the initial time step is {} (check densities and moduli)", s_.dt)};
     return false;
   }
+  // A run that cannot end: more cycles than any explicit run takes (an element of absurd shape, a
+  // node typed far away) is refused before cycle 1 rather than left spinning.
+  constexpr double kMaxCycles = 1e10;
+  const Controls& c = m_.controls;
+  const double cycles = c.end_time / s_.dt;
+  if (c.end_time > 0 && (c.end_cycle <= 0 || c.end_cycle > kMaxCycles) && cycles > kMaxCycles) {
+    fail_ = {StepFailure::Kind::TimeStepCollapse,
+             fmt::format("the initial time step {:.4g} would need {:.3g} cycles to reach the end time {:.4g} (at most "
+                         "{:g} expected); it is controlled by {}: check its nodes and material",
+                         s_.dt, cycles, c.end_time, kMaxCycles, controlling_element())};
+    return false;
+  }
   kinetic_energy();
   return true;
+}
+
+std::string Solver::controlling_element() const {
+  if (s_.control.block < 0) return "-";
+  const bool sh = s_.control.shell;
+  const deck::Id id = sh ? m_.shells[s_.control.block].ids[s_.control.element]
+                         : m_.solids[s_.control.block].ids[s_.control.element];
+  const int part = sh ? m_.shells[s_.control.block].part : m_.solids[s_.control.block].part;
+  return fmt::format("{} {} (part {})", sh ? "shell" : "element", id, m_.parts[part].id);
 }
 
 void Solver::damping_global(double t, double global[6]) const {
@@ -309,20 +330,13 @@ bool Solver::step() {
   // stop instead of creeping towards its inversion forever.
   const double dtmin = m_.controls.dt_min_factor > 0 ? m_.controls.dt_min_factor : 1e-6;
   if (s_.dt < dtmin * s_.dt0) {
-    std::string who = "-";
-    if (s_.control.block >= 0) {
-      const bool sh = s_.control.shell;
-      const deck::Id id = sh ? m_.shells[s_.control.block].ids[s_.control.element]
-                             : m_.solids[s_.control.block].ids[s_.control.element];
-      const int part = sh ? m_.shells[s_.control.block].part : m_.solids[s_.control.block].part;
-      who = fmt::format("{} {} (part {})", sh ? "shell" : "element", id, m_.parts[part].id);
-    }
     fail_ = {StepFailure::Kind::TimeStepCollapse,
              fmt::format("the time step collapsed to {:.4g} ({} x the initial {:.4g}) at t = {:.6g}, cycle {}; "
-                         "it is controlled by {}", s_.dt, dtmin, s_.dt0, s_.time, s_.cycle, who)};
+                         "it is controlled by {}", s_.dt, dtmin, s_.dt0, s_.time, s_.cycle, controlling_element())};
     return false;
   }
-  if (!(s_.dt > 0) || !std::isfinite(s_.dt)) {
+  // A step below the resolution of the time would leave t unchanged: no progress, ever.
+  if (!(s_.dt > 0) || !std::isfinite(s_.dt) || s_.time + s_.dt == s_.time) {
     fail_ = {StepFailure::Kind::TimeStepCollapse, fmt::format("the time step became {}", s_.dt)};
     return false;
   }

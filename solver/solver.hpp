@@ -56,6 +56,8 @@ class Solver {
   void kinetic_energy();
   double external_power();  // f_ext . v over the nodes
   double next_step() const;
+  /// "shell 7 (part 1)": the element controlling the time step, for messages.
+  std::string controlling_element() const;
   StepControl rigid_element_step();
   /// Damping constant of a node's degree of freedom; `global` = damping_global(t).
   double damping_at(double t, int dof, int node, const double global[6]) const;

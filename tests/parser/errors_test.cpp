@@ -57,16 +57,52 @@ TEST(Errors, ElementNamingAMissingNode) {
             "bad.k:16: error: *ELEMENT_SHELL 1 field N4: node 9 is not defined; expected a *NODE with that id");
 }
 
+// Issue 16: ids 99999999, 2, 3, 4 are too sparse for the dense table; the sorted lookup returned
+// 4294967295 (-1 through uint32) for an absent id, so the missing node 1 "existed" and run indexed
+// past the node arrays (double free). An empty id set (a damaged *NODE line) did the same.
+TEST(Errors, AbsentIdsAreAbsentInSparseAndEmptyIdSets) {
+  IdIndex idx;
+  idx.build({99999999, 2, 3, 4});
+  EXPECT_EQ(idx.find(1), -1);
+  EXPECT_EQ(idx.find(5), -1);
+  EXPECT_EQ(idx.find(100000000), -1);
+  EXPECT_EQ(idx.find(99999999), 0);
+  EXPECT_EQ(idx.find(4), 3);
+  idx.build({});
+  EXPECT_EQ(idx.find(1), -1);
+  std::string deck = std::string("*KEYWORD\n") + kMesh + "*ELEMENT_SHELL\n       1       1       1       2       3       4\n*END\n";
+  deck.replace(deck.find("       1             0.0"), 8, "99999999");
+  EXPECT_EQ(first_error(deck),
+            "bad.k:16: error: *ELEMENT_SHELL 1 field N1: node 1 is not defined; expected a *NODE with that id");
+}
+
+// Coordinates: finite text only, and a magnitude bound (a shifted field read as 1e30 is a typo, and
+// one such node gave a 6e-35 time step: a run that never ends).
+TEST(Errors, NodeCoordinatesOutOfRange) {
+  EXPECT_EQ(first_error("*KEYWORD\n*NODE\n       1            1e30             0.0             0.0\n"),
+            "bad.k:3: error: *NODE card 1 field X: 1e+30 is out of range; expected a coordinate of magnitude at most "
+            "1e+15");
+  EXPECT_EQ(first_error("*KEYWORD\n*NODE\n       1             0.0          -2e+15             0.0\n"),
+            "bad.k:3: error: *NODE card 1 field Y: -2e+15 is out of range; expected a coordinate of magnitude at "
+            "most 1e+15");
+  EXPECT_EQ(first_error("*KEYWORD\n*NODE\n       1             0.0             0.0           1e400\n"),
+            "bad.k:3: error: *NODE card 1 field Z (columns 41-56): '1e400' is not a number; expected a real");
+  EXPECT_EQ(first_error("*KEYWORD\n*NODE\n       1             nan             0.0             0.0\n"),
+            "bad.k:3: error: *NODE card 1 field X (columns 9-24): 'nan' is not a number; expected a real");
+  EXPECT_EQ(first_error("*KEYWORD\n*NODE\n       1          1.0e15             0.0             0.0\n"), "(no error)");
+}
+
 TEST(Errors, PartNamingMissingSectionMaterialEos) {
   std::string deck = "*KEYWORD\n*PART\np\n         1         5         6         7\n*END\n";
   Diagnostics diag;
   vt::read_text(deck, diag, "bad.k");
   ASSERT_EQ(diag.error_count(), 3) << vt::messages(diag);
-  EXPECT_EQ(diag.all()[0].format(), "bad.k:3: error: *PART 1 field SECID: section 5 is not defined; expected a "
+  // At line 4, the card holding SECID, MID and EOSID (issue 16: not line 3, the title card).
+  EXPECT_EQ(diag.all()[0].format(), "bad.k:4: error: *PART 1 field SECID: section 5 is not defined; expected a "
                                     "*SECTION_ with that id");
-  EXPECT_EQ(diag.all()[1].format(), "bad.k:3: error: *PART 1 field MID: material 6 is not defined; expected a *MAT_ "
+  EXPECT_EQ(diag.all()[1].format(), "bad.k:4: error: *PART 1 field MID: material 6 is not defined; expected a *MAT_ "
                                     "with that id");
-  EXPECT_EQ(diag.all()[2].format(), "bad.k:3: error: *PART 1 field EOSID: equation of state 7 is not defined; "
+  EXPECT_EQ(diag.all()[2].format(), "bad.k:4: error: *PART 1 field EOSID: equation of state 7 is not defined; "
                                     "expected a *EOS_ with that id");
 }
 
