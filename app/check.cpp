@@ -1,10 +1,14 @@
-// Deck summaries (text and JSON) and the keyword listing, both straight from the Deck and the
-// keyword declarations.
+// Deck summaries (text and JSON), the model check `run` would make before cycle 1, and the keyword
+// listing, straight from the Deck and the keyword declarations.
 #include "app/check.hpp"
+
+#include <cstdio>
 
 #include <fmt/format.h>
 
 #include "app/json.hpp"
+#include "solver/model.hpp"
+#include "solver/solver.hpp"
 
 namespace valsalva::app {
 
@@ -86,6 +90,28 @@ std::string deck_summary_text(const Deck& d, int warnings) {
   }
   s += fmt::format("warnings   {}\n", warnings);
   return s;
+}
+
+int check_model(const Deck& d, int& errors, int& warnings) {
+  using Kind = solver::ModelError::Kind;
+  std::vector<std::string> notes;
+  std::string error;
+  auto kind = Kind::Input;
+  int status = 0;
+  const auto model = solver::try_build_model(d, notes, error, &kind);
+  if (!model && kind != Kind::Input) {
+    notes.push_back("valsalva run would refuse this deck: " + error);
+  } else if (!model) {
+    std::fprintf(stderr, "%s\n", error.c_str());
+    status = 2;
+  } else if (solver::Solver s(*model, 1); !s.initialize()) {
+    std::fprintf(stderr, "error: %s\n", s.failure().message.c_str());
+    status = 3;
+  }
+  for (const auto& w : notes) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  warnings += static_cast<int>(notes.size());
+  errors += status ? 1 : 0;
+  return status;
 }
 
 void print_keywords(std::ostream& os, bool markdown, bool fields) {

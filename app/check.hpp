@@ -14,6 +14,12 @@ std::string deck_summary_json(const deck::Deck& d, int errors, int warnings);
 /// The human-readable summary `check` prints.
 std::string deck_summary_text(const deck::Deck& d, int warnings);
 
+/// What `run` would refuse before cycle 1, found by the same path (model builder, Solver::initialize)
+/// and printed to stderr in run's words. Counts into `errors`/`warnings`; returns the exit status:
+/// 0, 2 (an input error), 3 (refused at t = 0). What run does not implement, or an include
+/// fragment (no elements, no end time), is a warning: check reads any valid deck.
+int check_model(const deck::Deck& d, int& errors, int& warnings);
+
 /// Prints every supported keyword with its cards and fields (the same table the reader uses);
 /// `markdown` gives the README's keyword list.
 void print_keywords(std::ostream& os, bool markdown, bool fields);

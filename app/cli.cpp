@@ -11,8 +11,6 @@
 #include "app/commands.hpp"
 #include "app/run_support.hpp"
 #include "parser/reader.hpp"
-#include "solver/model.hpp"
-#include "solver/solver.hpp"
 #include "version.hpp"
 
 namespace valsalva::app {
@@ -24,35 +22,12 @@ int cmd_check(const std::string& path, bool json) {
   diag.set_echo(true);
   deck::Deck d = deck::read_deck(path, diag);
   int errors = diag.error_count(), warnings = diag.warning_count();
-  bool numerical = false;
-  if (diag.ok()) {
-    // The model `run` would build (ranges, unsupported combinations, model errors), not built twice
-    // by different rules: what check passes, run accepts up to cycle 1.
-    // A valid deck or fragment asking for what run does not solve only gets a warning (check reads
-    // any deck, include files too).
-    std::vector<std::string> model_warnings;
-    std::string error;
-    auto kind = solver::ModelError::Kind::Input;
-    const auto model = solver::try_build_model(d, model_warnings, error, &kind);
-    if (!model) {
-      if (kind != solver::ModelError::Kind::Input)
-        model_warnings.push_back("valsalva run would refuse this deck: " + error);
-      else
-        std::fprintf(stderr, "%s\n", error.c_str());
-      errors += kind == solver::ModelError::Kind::Input ? 1 : 0;
-    } else if (solver::Solver s(*model, 1); !s.initialize()) {
-      // What run refuses at t = 0 (exit 3 there too): an initial time step of 0 or one that could
-      // never reach the end time, an element inverted from the start.
-      std::fprintf(stderr, "error: %s\n", s.failure().message.c_str());
-      numerical = true;
-    }
-    for (const auto& w : model_warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
-    warnings += static_cast<int>(model_warnings.size());
-  }
+  // Then what run would refuse before cycle 1, by run's own path (check and run cannot disagree).
+  const int status = diag.ok() ? check_model(d, errors, warnings) : 2;
   if (json) std::cout << deck_summary_json(d, errors, warnings) << std::endl;
-  if (errors || numerical) {
-    std::fprintf(stderr, "%s: %d error(s), %d warning(s)\n", path.c_str(), errors + (numerical ? 1 : 0), warnings);
-    return errors ? 2 : 3;
+  if (status) {
+    std::fprintf(stderr, "%s: %d error(s), %d warning(s)\n", path.c_str(), errors, warnings);
+    return status;
   }
   if (!json) std::cout << deck_summary_text(d, warnings);
   return 0;
