@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <charconv>
 #include <cstring>
 #include <filesystem>
@@ -810,9 +811,12 @@ class Reader {
                                               v.param_name, p->num));
         return false;
       }
-      if (spec.type == FieldType::Int && std::fabs(v.num) > static_cast<double>(kMaxId)) {
-        error(b.file.index, l.no, fmt::format("{}: parameter &{} = {} is out of range; expected an integer of at "
-                                              "most 10 digits", where(), v.param_name, p->num));
+      if (spec.type == FieldType::Int &&
+          std::fabs(v.num) > (spec.unit == Unit::Id ? static_cast<double>(kMaxId) : double{INT32_MAX})) {
+        error(b.file.index, l.no, fmt::format("{}: parameter &{} = {} is out of range; expected {}", where(),
+                                              v.param_name, p->num,
+                                              spec.unit == Unit::Id ? "an id of at most 10 digits"
+                                                                    : "an integer of magnitude at most 2147483647"));
         return false;
       }
       return true;
@@ -838,6 +842,13 @@ class Reader {
         if (iv > kMaxId || iv < -kMaxId) {
           error(b.file.index, l.no,
                 fmt::format("{}: {} is out of range; expected an integer of at most 10 digits", where(), iv));
+          return false;
+        }
+        // Options, flags and counts (not ids) fit an int: the solver reads them as one, and a wrapped
+        // 4294967298 must not pass for 2.
+        if (spec.unit != Unit::Id && (iv > INT32_MAX || iv < INT32_MIN)) {
+          error(b.file.index, l.no, fmt::format("{}: {} is out of range; expected an integer of magnitude at most "
+                                                "2147483647", where(), iv));
           return false;
         }
         v.num = static_cast<double>(iv);

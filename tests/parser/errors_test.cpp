@@ -92,6 +92,15 @@ TEST(Errors, NodeCoordinatesOutOfRange) {
   EXPECT_EQ(first_error("*KEYWORD\n*NODE\n       1          1.0e15             0.0             0.0\n"), "(no error)");
 }
 
+// Flags and options are read as an int by the solver: beyond its range they are an error (ELFORM
+// 4294967298 would otherwise wrap to 2); ids keep their 10 digits.
+TEST(Errors, IntegerOptionsFitAnInt) {
+  EXPECT_EQ(first_error("*KEYWORD\n*SECTION_SHELL\n         14294967298\n       1.0\n"),
+            "bad.k:3: error: *SECTION_SHELL card 1 field ELFORM (columns 11-20): 4294967298 is out of range; "
+            "expected an integer of magnitude at most 2147483647");
+  EXPECT_EQ(first_error("*KEYWORD\n*SECTION_SHELL\n9999999999         2\n       1.0\n"), "(no error)");
+}
+
 TEST(Errors, PartNamingMissingSectionMaterialEos) {
   std::string deck = "*KEYWORD\n*PART\np\n         1         5         6         7\n*END\n";
   Diagnostics diag;
