@@ -22,12 +22,15 @@ int cmd_check(const std::string& path, bool json) {
   deck::Diagnostics diag;
   diag.set_echo(true);
   deck::Deck d = deck::read_deck(path, diag);
-  if (json) std::cout << deck_summary_json(d, diag.error_count(), diag.warning_count()) << std::endl;
-  if (!diag.ok()) {
-    std::fprintf(stderr, "%s: %d error(s), %d warning(s)\n", path.c_str(), diag.error_count(), diag.warning_count());
-    return 2;
+  int errors = diag.error_count(), warnings = diag.warning_count();
+  // Then what run would refuse before cycle 1, by run's own path (check and run cannot disagree).
+  const int status = diag.ok() ? check_model(d, errors, warnings) : 2;
+  if (json) std::cout << deck_summary_json(d, errors, warnings) << std::endl;
+  if (status) {
+    std::fprintf(stderr, "%s: %d error(s), %d warning(s)\n", path.c_str(), errors, warnings);
+    return status;
   }
-  if (!json) std::cout << deck_summary_text(d, diag.warning_count());
+  if (!json) std::cout << deck_summary_text(d, warnings);
   return 0;
 }
 
