@@ -80,17 +80,39 @@ inline double to_midstep(double (&Lv)[9], double half_dt) {
 
 /// Stable step of the batch, thesis eq. 4-5/4-6: dt = L / (Q + sqrt(Q^2 + c^2)) with
 /// Q = Q2 c + Q1 L |tr D| in compression (the dimensionally consistent form of eq. 4-6; the
-/// thesis prints q1 + q2 L |eps_kk|).
-inline void stable_step(const double* len, const double* c2, const double* trD, double q1, double q2, int count,
-                        BatchResult& r) {
+/// thesis prints q1 + q2 L |eps_kk|). `q2[l]` is the linear coefficient in force for element l
+/// (see viscous_step_terms), the quadratic term acts while tr D < 0.
+inline double element_step(double len, double c2, double trD, double q2, double q1) {
+  const double c = std::sqrt(std::max(c2, 0.0));
+  const double qb = q2 * c + q1 * len * std::max(-trD, 0.0);
+  return len / (qb + std::sqrt(qb * qb + c * c));
+}
+inline void stable_step(const double* len, const double* c2, const double* trD, const double* q2, double q1,
+                        int count, BatchResult& r) {
   for (int l = 0; l < count; ++l) {
-    const double c = std::sqrt(std::max(c2[l], 0.0));
-    const double qb = trD[l] < 0 ? q2 * c + q1 * len[l] * (-trD[l]) : 0.0;
-    const double dt = len[l] / (qb + std::sqrt(qb * qb + c * c));
+    const double dt = element_step(len[l], c2[l], trD[l], q2[l], q1);
     if (dt < r.dt) {
       r.dt = dt;
       r.dt_lane = l;
     }
+  }
+}
+
+/// The linear bulk-viscosity term Q2 c of eq. 4-6 stays in an element's step for kCompressionHold
+/// cycles after it was last in compression, not only while tr D < 0. The fastest mode of an element
+/// near its stability limit oscillates with a period of about 3 steps (sin(w dt / 2) = w dt_crit / 2)
+/// and changes the sign of tr D within it; a step that followed that sign jumped by 6 % (Q2 = 0.06)
+/// in step with the mode and pumped it (parametric resonance): a nearly incompressible tissue cube
+/// pulled at TSSFAC 0.9 grew a lateral oscillation of period 3 steps until its volume went negative,
+/// though every step was below the damped critical one. Held over more than two such periods, the
+/// step is constant while the mode rings; at rest and in sustained expansion it is eq. 4-6's.
+inline constexpr std::uint8_t kCompressionHold = 8;
+
+/// Updates each element's count of cycles since its last compression and gives the Q2 it steps with.
+inline void viscous_step_terms(const double* trD, double q2, std::uint8_t* since, int count, double* q2_of) {
+  for (int l = 0; l < count; ++l) {
+    since[l] = trD[l] < 0 ? 0 : static_cast<std::uint8_t>(std::min<int>(since[l] + 1, kCompressionHold));
+    q2_of[l] = since[l] < kCompressionHold ? q2 : 0.0;
   }
 }
 
@@ -102,21 +124,23 @@ inline int lanes_in(const SolidBlock& blk, std::size_t b) {
 /// The batch's stable step with mass scaling: elements whose own step is below the target first
 /// gain mass (scale_mass), then every step is taken with the scaled mass (the step grows with
 /// sqrt(rho)), so that the step is already the scaled one in the cycle the mass is added.
-inline void scaled_stable_step(const SolidBlock& blk, const StepInfo& step, const double* len, const double* c2,
-                               const double* trD, const double* v0, double rho0, double* am, int count,
+inline void scaled_stable_step(const SolidBlock& blk, SolidBlockState& st, std::size_t b, const StepInfo& step,
+                               const double* len, const double* c2, const double* trD, double rho0, int count,
                                BatchResult& r) {
+  const double* v0 = &blk.vol0[b * L];
+  double* am = &st.added_mass[b * L];
+  alignas(64) double q2[L];
+  viscous_step_terms(trD, blk.q2, &st.since_compression[b * L], count, q2);
   if (step.dt2ms != 0)
-    for (int l = 0; l < count; ++l) {
-      const double c = std::sqrt(std::max(c2[l], 0.0));
-      const double qb = trD[l] < 0 ? blk.q2 * c + blk.q1 * len[l] * (-trD[l]) : 0.0;
-      if (scale_mass(len[l] / (qb + std::sqrt(qb * qb + c * c)), rho0 * v0[l], step, am[l])) r.mass_changed = true;
-    }
+    for (int l = 0; l < count; ++l)
+      if (scale_mass(element_step(len[l], c2[l], trD[l], q2[l], blk.q1), rho0 * v0[l], step, am[l]))
+        r.mass_changed = true;
   alignas(64) double c2s[L];
   for (int l = 0; l < L; ++l) {
     const double me = rho0 * v0[l];
     c2s[l] = c2[l] * me / (me + am[l]);
   }
-  stable_step(len, c2s, trD, blk.q1, blk.q2, count, r);
+  stable_step(len, c2s, trD, q2, blk.q1, count, r);
 }
 
 /// Node permutations of the Flanagan-Belytschko volume-derivative formula (their Table 1).
@@ -540,7 +564,7 @@ BatchResult hex1(const SolidBlock& blk, SolidBlockState& st, std::size_t b, cons
     len[l] = vol[l] / (0.5 * std::sqrt(amax));
   }
   BatchResult sr;
-  scaled_stable_step(blk, step, len, c2, trD, v0, rho0, &st.added_mass[b * L], count, sr);
+  scaled_stable_step(blk, st, b, step, len, c2, trD, rho0, count, sr);
   res.mass_changed = res.mass_changed || sr.mass_changed;
   res.dt = sr.dt;
   res.dt_lane = sr.dt_lane;
@@ -739,7 +763,7 @@ BatchResult hex2(const SolidBlock& blk, SolidBlockState& st, std::size_t b, cons
     }
     len[l] = vol[l] / (0.5 * std::sqrt(amax));
   }
-  scaled_stable_step(blk, step, len, c2, trDbar, v0, rho0, &st.added_mass[b * L], count, res);
+  scaled_stable_step(blk, st, b, step, len, c2, trDbar, rho0, count, res);
   double* ei = &st.eint[b * L];
   for (int l = 0; l < count; ++l) {
     if (!std::isfinite(de[l])) {
@@ -880,7 +904,7 @@ BatchResult tet1(const SolidBlock& blk, SolidBlockState& st, std::size_t b, cons
       res.d_internal += de;
     }
   }
-  scaled_stable_step(blk, step, len, c2, trD, v0, rho0, &st.added_mass[b * L], count, res);
+  scaled_stable_step(blk, st, b, step, len, c2, trD, rho0, count, res);
   return res;
 }
 
@@ -907,6 +931,7 @@ void init_solid_state(const SolidBlock& blk, SolidBlockState& st) {
     for (std::size_t b = 0; b < blk.batches * P; ++b) blk.material->init_history(L, &st.hist[b * nh * L]);
   st.hg.assign(n * static_cast<std::size_t>(blk.hourglass_components()), 0.0);
   st.added_mass.assign(n, 0.0);
+  st.since_compression.assign(n, kCompressionHold);
   st.eint.assign(n, 0.0);
   st.ehg.assign(n, 0.0);
   st.hg_stored.assign(n, 0.0);

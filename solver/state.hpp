@@ -16,6 +16,8 @@ struct SolidBlockState {
   std::vector<double> hg;     ///< batches x 12 x kLanes: integrated hourglass modes (stiffness types)
   std::vector<double> c2_0;   ///< batches x kLanes: squared wave speed at the reference state
   std::vector<double> added_mass;  ///< batches x kLanes: mass scaling, per element
+  /// batches x kLanes: cycles since the element was last in compression, capped (the step's Q2 term)
+  std::vector<std::uint8_t> since_compression;
   std::vector<double> eint;   ///< batches x kLanes: internal energy (stress work incl. bulk viscosity)
   std::vector<double> ehg;    ///< batches x kLanes: hourglass energy
   /// batches x kLanes: the stored hourglass energy s(E) W0(Q) of laws with their own stiffening,

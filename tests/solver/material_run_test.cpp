@@ -132,15 +132,7 @@ st::Run run_hexes(const std::string& mat, int elform, const Motion& F, double T,
   return r;
 }
 
-/// Cauchy stress (xx, yy, zz, xy, yz, zx) at point p of solid element q of block 0.
-std::array<double, 6> solid_sigma(const st::Run& r, std::size_t q, int p = 0) {
-  const auto& blk = r.model->solids[0];
-  const auto& ss = r.s().solids[0];
-  const int P = blk.points();
-  std::array<double, 6> s;
-  for (int c = 0; c < 6; ++c) s[c] = ss.sigma[(((q / 64) * P + p) * 6 + c) * 64 + q % 64];
-  return s;
-}
+using st::solid_sigma;
 
 /// Checks every point of every element against `want` within `tol` (absolute).
 void expect_uniform(const st::Run& r, const std::array<double, 6>& want, double tol) {

@@ -265,7 +265,11 @@ TEST(RigidBody, BarPulledByPrescribedRigidMotion) {
   st::Run r(deck);
   ASSERT_EQ(r.model->rigid_bodies.size(), 1u);
   EXPECT_EQ(r.model->rigid_bodies[0].nodes.size(), 8u);  // the shared face and the far face
-  r.until(T);
+  double t_prev = 0, t_now = 0;
+  r.until(T, [&] {
+    t_prev = t_now;
+    t_now = r.s().time;
+  });
   const auto& s = r.s();
   const double u = s.rigid[0].x[0] - r.model->rigid_bodies[0].cm0[0];
   const double lam = 1 + u / L, expected = E * lam * (lam * lam - 1) / 2;
@@ -274,7 +278,9 @@ TEST(RigidBody, BarPulledByPrescribedRigidMotion) {
   EXPECT_NEAR(sxx, expected, 1e-4 * expected);
   const double balance = (s.energy.internal + s.energy.kinetic + s.energy.hourglass) / s.energy.external;
   EXPECT_NEAR(balance, 1.0, 1e-3);
-  EXPECT_NEAR(s.rigid[0].v[0], v0, 1e-9 * v0);
+  // The body's velocity is the half-step one: the curve's at the middle of the last step, which
+  // may still lie on the ramp just before T.
+  EXPECT_NEAR(s.rigid[0].v[0], r.deck.curve(7)->eval(0.5 * (t_prev + t_now)), 1e-9 * v0);
   EXPECT_EQ(s.rigid[0].v[1], 0.0);
   std::printf(
       "bar: u %.6g (eps %.6g), sigma_xx %.6g, expected %.6g (rel %.3g), E eps %.6g; "

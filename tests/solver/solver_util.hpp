@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <functional>
 #include <memory>
@@ -150,6 +151,16 @@ struct Run {
   }
   std::int64_t node(std::int64_t id) const { return model->node_index.find(id); }
 };
+
+/// Cauchy stress (xx, yy, zz, xy, yz, zx) at point p of solid element q of block 0.
+inline std::array<double, 6> solid_sigma(const Run& r, std::size_t q, int p = 0) {
+  const auto& blk = r.model->solids[0];
+  const auto& ss = r.s().solids[0];
+  const int P = blk.points();
+  std::array<double, 6> s;
+  for (int c = 0; c < 6; ++c) s[c] = ss.sigma[(((q / 64) * P + p) * 6 + c) * 64 + q % 64];
+  return s;
+}
 
 inline std::string header(double endtim, double tssfac = 0.9) {
   return fmt::format("*KEYWORD\n*CONTROL_TERMINATION\n{:10.4g}\n*CONTROL_TIMESTEP\n{:10.4g}{:10.4g}\n", endtim, 0.0,
