@@ -3,6 +3,9 @@
 // P = 100 C, rotated fibre frames, the shell path, parameter errors.
 #include <gtest/gtest.h>
 
+#include <utility>
+
+#include "guccione_shear.hpp"
 #include "laws.hpp"
 #include "support.hpp"
 
@@ -70,6 +73,34 @@ TEST(HeartTissue, IncompressibleLimitAndFibreVersusCrossFibre) {
     EXPECT_GT(fibre / cross, 3.0);
     EXPECT_NEAR(fibre / cross, sf / sc, 1e-2 * sf / sc);
   }
+}
+
+// Simple shear in each plane of the fibre frame (f, s, n = x, y, z) with b2 != b3, so that a swap
+// of B2 and B3 in the law shows: against the closed form of guccione_shear.hpp.
+TEST(HeartTissue, SimpleShearInEachPlaneWithB2NotB3) {
+  auto p = guccione_params();
+  p.b2 = 1.0, p.b3 = 4.0;
+  const HeartTissue law(p);
+  for (const auto& [i, j] : {std::pair{0, 1}, {1, 0}, {0, 2}, {2, 0}, {1, 2}, {2, 1}})
+    for (double g : {0.05, 0.4}) {
+      const auto want = valsalva::test::guccione_simple_shear(p.c, p.b1, p.b2, p.b3, 0, i, j, g);
+      M3 F = identity();
+      F[3 * i + j] = g;
+      const V6 s = solid(law, F).sigma;
+      // Closed form against the law's exp (2 ulp) and products: 1e-12 of the largest component.
+      for (int c = 0; c < 6; ++c)
+        EXPECT_NEAR(s[c], want.sigma[c], 1e-12 * max_abs(want.sigma))
+            << "shear " << i << j << " g " << g << " component " << c;
+      double W = 0;
+      ASSERT_TRUE(law.strain_energy(F.data(), nullptr, &W));
+      EXPECT_NEAR(W, want.W, 1e-12 * want.W) << "shear " << i << j << " g " << g;
+    }
+  // The small-shear moduli tell the coefficients apart: C b3 / 2 with the fibre, C b2 / 2 without.
+  const double g = 1e-4;
+  M3 Ffs = identity(), Fsn = identity();
+  Ffs[1] = g, Fsn[5] = g;
+  EXPECT_NEAR(solid(law, Ffs).sigma[3] / g, 0.5 * p.c * p.b3, 1e-6 * p.c * p.b3);
+  EXPECT_NEAR(solid(law, Fsn).sigma[4] / g, 0.5 * p.c * p.b2, 1e-6 * p.c * p.b3);
 }
 
 TEST(HeartTissue, NearlyIncompressibleWithPenalty100C) {

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <functional>
 
+#include "../materials/guccione_shear.hpp"
 #include "solver_util.hpp"
 
 namespace {
@@ -64,15 +65,19 @@ struct Guccione {
     const double q = b1 * e1 * e1 + b2 * (e2 * e2 + e3 * e3), J = l1 * l2 * l3;
     return 0.5 * c * (std::exp(q) - 1) + 0.25 * p * (J * J - 1 - 2 * std::log(J));
   }
-  std::string deck(int mid, int aopt_line_for_solids) const {
-    // AOPT 2: fibre a = x, d = y (solids); shells use AOPT 0 (element axis n1 -> n2 = x here).
+  std::string deck(int mid, int aopt_line_for_solids, int fibre = 0) const {
+    // AOPT 2: fibre a = e_fibre, d = the next axis (a = x, d = y by default; sheet b = (a x d) x a = d)
+    // for solids; shells use AOPT 0 (element axis n1 -> n2 = x here).
+    double a[3] = {0, 0, 0}, d[3] = {0, 0, 0};
+    a[fibre] = 1;
+    d[(fibre + 1) % 3] = 1;
     return fmt::format("*MAT_HEART_TISSUE\n{:10d}{:10.4g}{:10.4g}{:10.5g}{:10.5g}{:10.5g}{:10.4g}{:10.4g}\n", mid, rho, c,
                        b1, b2, b3, p, 0.0) +
            fmt::format("{:10.4g}{:10.4g}{:10.4g}{:10.4g}{:10.4g}{:10.4g}{:10.4g}{:10.4g}\n", 0., 0., 0., 0., 0., 0., 0.,
                        0.) +
            (aopt_line_for_solids ? fmt::format("{:10.4g}{:10d}\n{:10.4g}{:10.4g}{:10.4g}{:10.4g}{:10.4g}{:10.4g}\n"
                                                "{:10.4g}{:10.4g}{:10.4g}{:10.4g}{:10.4g}{:10.4g}\n",
-                                               2.0, 1, 0., 0., 0., 1., 0., 0., 0., 0., 0., 0., 1., 0.)
+                                               2.0, 1, 0., 0., 0., a[0], a[1], a[2], 0., 0., 0., d[0], d[1], d[2])
                                  : fmt::format("{:10.4g}{:10d}\n{:60s}\n{:60s}\n", 0.0, 1, "", ""));
   }
 };
@@ -181,6 +186,33 @@ TEST(MaterialRun, HeartTissueHexStretchedAlongFibreThenRotated) {
     // end-of-step geometry gave 1.4e-3 here).
     EXPECT_NEAR(r.s().energy.internal, m.energy(l1, l2, l3), 1e-6 * m.energy(l1, l2, l3));
   }
+}
+
+// The law read from a deck with b2 != b3 and the fibre along y (AOPT 2, a = y, d = z: sheet z,
+// normal x), sheared in the fibre-sheet, fibre-normal and sheet-normal planes: a swap of B2 and B3
+// in the reader or the law, or of the sheet and fibre axes, changes these stresses by the factor
+// b3 / b2 = 3. Exact F (every node driven): 1e-9 of the largest stress, as above.
+TEST(MaterialRun, HeartTissueShearWithB2NotB3FromTheDeck) {
+  Guccione m;
+  m.b2 = 1.5, m.b3 = 4.5;
+  const double g = 0.4;
+  // (moving axis i, gradient axis j): x_i = X_i + g X_j.
+  for (const auto& [i, j] : {std::pair{1, 2}, {1, 0}, {2, 0}})
+    for (int elform : {1, 2}) {
+      SCOPED_TRACE(fmt::format("shear {}{}, ELFORM {}", i, j, elform));
+      const Motion F = [&](double t) {
+        M3 f = diag(1, 1, 1);
+        f[i][j] = g * std::min(t / kT, 1.0);
+        return f;
+      };
+      const st::Run r = run_hexes(m.deck(1, 1, 1), elform, F, kT);
+      const auto want = valsalva::test::guccione_simple_shear(m.c, m.b1, m.b2, m.b3, 1, i, j, g);
+      double big = 0;
+      for (double v : want.sigma) big = std::max(big, std::fabs(v));
+      expect_uniform(r, want.sigma, 1e-9 * big);
+      // Internal energy = W V0 (V0 = 1 mm^3) to the midpoint rule's O(dt^2), as above: 1e-6.
+      EXPECT_NEAR(r.s().energy.internal, want.W, 1e-6 * want.W);
+    }
 }
 
 // IHQ 6 on a stiffened tissue: one element is stretched isochorically along its fibre to 1.3
