@@ -126,7 +126,8 @@ void pull(int fibre, double stretch) {
   if (fibre == 0) EXPECT_NEAR(ly, lz, 1e-9);
 }
 
-// Across the fibres (along y): 50 % as the deck; 75 % crushed at t = 0.0056 before the fix.
+// Across the fibres (along y): at 50 % the step chattered 433 times before the fix, at 75 % the
+// cube crushed (t = 0.0056).
 TEST(TissueCube, PulledAcrossTheFibresRunsAndIsUniaxial) {
   for (double stretch : {1.5, 1.75}) {
     SCOPED_TRACE(fmt::format("stretch {}", stretch));
