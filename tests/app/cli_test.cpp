@@ -116,3 +116,22 @@ TEST(Cli, BundledDecksAndScriptsByName) {
   EXPECT_EQ(r.status, 0) << r.err;
   ::unsetenv("VALSALVA_DATA_DIR");
 }
+
+// The OpenMP wait policy (app/main.cpp): passive unless the user chose one, so that threads sleep
+// instead of spinning at barriers when another process holds a core. Seen from a script, whose
+// environment is the process's own after the re-exec that makes libgomp read it.
+TEST(Cli, OpenMpWaitsPassivelyUnlessTheUserChose) {
+  vt::TempDir t("cli_wait");
+  const std::string script = (t.path / "env.lua").string();
+  std::ofstream(script) << "print(os.getenv('OMP_WAIT_POLICY') or 'unset', os.getenv('GOMP_SPINCOUNT') or 'unset')\n";
+  const auto policy = [&](const std::string& env) {
+    const std::string out = (t.path / "out").string();
+    const std::string cmd = "env -u OMP_WAIT_POLICY -u GOMP_SPINCOUNT " + env + " " + VALSALVA_BINARY + " script " +
+                            script + " >" + out;
+    EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    return slurp(out);
+  };
+  EXPECT_EQ(policy(""), "PASSIVE\tunset\n");
+  EXPECT_EQ(policy("OMP_WAIT_POLICY=ACTIVE"), "ACTIVE\tunset\n");
+  EXPECT_EQ(policy("GOMP_SPINCOUNT=300000"), "unset\t300000\n");
+}
