@@ -14,6 +14,7 @@ option(VALSALVA_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitiz
 option(VALSALVA_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(VALSALVA_TESTS "Build the tests" ON)
 option(VALSALVA_BENCH "Build the benchmarks" ON)
+option(VALSALVA_MPI "Spread the cases of Lua studies (valsalva.map) over MPI ranks (mpirun; Open MPI)" OFF)
 option(VALSALVA_NATIVE "Tune for the build machine (-march=native): AVX2/AVX-512 doubles the element kernels' speed" ON)
 
 # One warning level for the whole tree. Math functions never report through errno here, which lets

@@ -8,6 +8,12 @@ add_library(valsalva_app STATIC ${APP_LIB_SOURCES})
 target_include_directories(valsalva_app PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(valsalva_app PUBLIC valsalva_solver valsalva_valve valsalva_cdb valsalva_parser
                       CLI11::CLI11 PkgConfig::LUA fmt::fmt Threads::Threads)
+if(VALSALVA_MPI)
+  # app/cluster.cpp: valsalva.map over the ranks of `mpirun -n N valsalva script ...`.
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  target_link_libraries(valsalva_app PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(valsalva_app PRIVATE VALSALVA_MPI)
+endif()
 
 # The bundled data (app/data_dir.cpp): <bin>/<this>/ in an install, the source tree for a binary in this
 # build tree.

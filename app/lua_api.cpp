@@ -165,6 +165,7 @@ std::string read_file(const std::string& path) {
 }
 
 void write_file(const std::string& path, std::string_view text) {
+  if (cluster_follower()) return;  // rank 0 writes it (app/cluster.cpp)
   const fs::path p(path);
   std::error_code ec;
   if (p.has_parent_path()) fs::create_directories(p.parent_path(), ec);
@@ -397,6 +398,7 @@ State::State(const HostOptions& opt) : L_(luaL_newstate()) {
   open_map(L_);
   open_data(L_);
   open_plot(L_);
+  open_cluster(L_);
   lua_setglobal(L_, "valsalva");
   // Parts written in Lua (valsalva.args) come last: they use the C functions above.
   open_prelude(L_);
@@ -467,6 +469,7 @@ int run_script(const std::string& path, const std::vector<std::string>& args, Ho
   const fs::path data = app::data_dir(opt.binary.empty() ? app::self_exe() : fs::path(opt.binary));
   if (!data.empty()) libs.push_back((data / "scripts" / "lib").string());
   opt.lib_paths.insert(opt.lib_paths.begin(), libs.begin(), libs.end());
+  ClusterSession cluster_session;  // MPI ranks under mpirun; nothing otherwise
   State state(opt);
   std::string err;
   int status = 0;

@@ -634,7 +634,7 @@ int deck_write(lua_State* L) {
   const std::string path = arg_string(L, 2, "deck:write path");
   const deck::WriteOptions w = write_options(L, 3, "deck:write");
   try {
-    deck::write_deck_file(*r.deck, path, w);
+    if (!cluster_follower()) deck::write_deck_file(*r.deck, path, w);  // rank 0 writes it (app/cluster.cpp)
   } catch (const std::exception& e) {
     throw Error(fmt::format("deck:write: {}", e.what()));
   }

@@ -107,4 +107,38 @@ int core_count();
 /// Default OpenMP threads for runs in this process (a map child gets its share of the cores; 0 = all).
 int& default_ncpu();
 
+
+// Plain Lua values as bytes (app/lua_map.cpp): nil, booleans, numbers, strings, json.null and tables of
+// them (valsalva.Result and json.object tables keep their metatables).
+void serialize_value(lua_State* L, int index, std::string& out);
+/// Pushes the value serialized in `bytes` from `offset` on.
+void deserialize_value(lua_State* L, const std::string& bytes, std::size_t offset);
+
+// MPI ranks (app/cluster.cpp): one process, rank 0 of 1, unless built with VALSALVA_MPI and started by mpirun.
+struct Cluster {
+  int rank = 0, size = 1;
+  int ranks_on_host = 1;  ///< ranks sharing this machine's cores
+};
+const Cluster& cluster();
+/// MPI_Init when started by mpirun, MPI_Finalize at the end (the span of one script).
+struct ClusterSession {
+  ClusterSession();
+  ~ClusterSession();
+  ClusterSession(const ClusterSession&) = delete;
+  ClusterSession& operator=(const ClusterSession&) = delete;
+};
+/// Several ranks and not inside a map case: valsalva.map spreads its cases over the ranks.
+bool cluster_spreads();
+/// Calls with effects (valsalva.run, valsalva.execute) run on rank 0 and are shared (same condition).
+bool cluster_shares_calls();
+/// A rank other than 0 outside a map case: it writes no files (rank 0 writes them).
+bool cluster_follower();
+/// In a map case's child: the case does its own work and output on every rank.
+void cluster_enter_case();
+/// Every rank waits here (before a map's cases start: files rank 0 wrote are there).
+void cluster_barrier();
+/// Every rank gets every rank's answers (have[i]: answers[i] holds case i's answer).
+void cluster_share_answers(std::vector<std::string>& answers, std::vector<bool>& have);
+void open_cluster(lua_State* L);
+
 }  // namespace valsalva::lua

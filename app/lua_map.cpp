@@ -222,6 +222,7 @@ struct CaseJob {
 void case_body(int fd, void* ctx) {
   const auto& job = *static_cast<CaseJob*>(ctx);
   lua_State* L = job.L;
+  cluster_enter_case();
   // The answer: a tag byte, then the value or the message (push_back/append: GCC 12 warns, wrongly,
   // about assigning literals here).
   std::string out;
@@ -251,21 +252,32 @@ int l_map(lua_State* L) {
   if (!lua_isfunction(L, 2)) throw Error("valsalva.map: expected a function fn(case)");
   check_keys(L, 3, "valsalva.map", {"jobs", "quiet", "label", "keep_going"});
   const std::size_t n = lua_rawlen(L, 1);
-  const int jobs_opt = static_cast<int>(opt_number(L, 3, "jobs").value_or(core_count()));
+  // Over MPI ranks (app/cluster.cpp) case i runs on rank i mod ranks, `jobs` counts the cases at once
+  // over all ranks, and the cores of a host are shared by the ranks on it. A case's answer depends on
+  // the case only, so the answers are the same for any number of ranks.
+  const bool spread = cluster_spreads();
+  const int ranks = spread ? cluster().size : 1;
+  const int rank_cores = std::max(1, core_count() / (spread ? cluster().ranks_on_host : 1));
+  const int jobs_opt = static_cast<int>(opt_number(L, 3, "jobs").value_or(ranks * rank_cores));
   const bool quiet = opt_bool(L, 3, "quiet").value_or(false);
   const bool keep_going = opt_bool(L, 3, "keep_going").value_or(false);
   const std::string label = opt_string(L, 3, "label").value_or("map");
-  const std::size_t jobs = static_cast<std::size_t>(std::clamp<int>(jobs_opt, 1, static_cast<int>(std::max<std::size_t>(n, 1))));
+  std::vector<std::size_t> mine;
+  for (std::size_t i = 0; i < n; ++i)
+    if (!spread || static_cast<int>(i % static_cast<std::size_t>(ranks)) == cluster().rank) mine.push_back(i);
+  const int per_rank = (std::max(jobs_opt, 1) + ranks - 1) / ranks;
+  const std::size_t jobs = static_cast<std::size_t>(std::clamp<int>(per_rank, 1, static_cast<int>(std::max<std::size_t>(mine.size(), 1))));
 
   std::vector<std::string> names(n);
   for (std::size_t i = 0; i < n; ++i) names[i] = case_name(L, 1, i);
   std::vector<std::string> answers(n);
   std::vector<bool> have(n, false);
   std::vector<Running> running;
-  Progress progress(quiet, label, n);
+  Progress progress(quiet, label, mine.size());
   std::size_t next = 0;
   bool failed = false;
-  const int share = std::max(1, core_count() / static_cast<int>(jobs));
+  const int share = std::max(1, rank_cores / static_cast<int>(jobs));
+  cluster_barrier();
 
   auto running_names = [&] {
     std::vector<std::string> v;
@@ -273,16 +285,16 @@ int l_map(lua_State* L) {
     return v;
   };
 
-  while (next < n || !running.empty()) {
-    while (running.size() < jobs && next < n && !(failed && !keep_going)) {
+  while (next < mine.size() || !running.empty()) {
+    while (running.size() < jobs && next < mine.size() && !(failed && !keep_going)) {
       std::vector<int> others;
       for (const auto& c : running) others.push_back(c.fd);
-      CaseJob job{L, 2, 1, next};
+      CaseJob job{L, 2, 1, mine[next]};
       const int saved = default_ncpu();
       default_ncpu() = share;  // what the child inherits: the children share the cores
       const Child child = fork_child("valsalva.map", others, case_body, &job);
       default_ncpu() = saved;
-      running.push_back({next, child.pid, child.fd, {}, std::chrono::steady_clock::now()});
+      running.push_back({mine[next], child.pid, child.fd, {}, std::chrono::steady_clock::now()});
       ++next;
     }
     if (running.empty()) break;
@@ -315,6 +327,7 @@ int l_map(lua_State* L) {
     }
   }
   progress.end();
+  cluster_share_answers(answers, have);
 
   // Results in case order; with keep_going a second table holds the errors by case index.
   if (failed && !keep_going) {
@@ -339,6 +352,13 @@ int l_map(lua_State* L) {
 }
 
 }  // namespace
+
+void serialize_value(lua_State* L, int index, std::string& out) { serialize(L, index, out, 0); }
+
+void deserialize_value(lua_State* L, const std::string& bytes, std::size_t offset) {
+  Reader r{bytes.data() + offset, bytes.data() + bytes.size()};
+  deserialize(L, r, 0);
+}
 
 void open_map(lua_State* L) {
   lua_pushcfunction(L, guarded<l_map>);
