@@ -4,7 +4,8 @@
 usage: check_mpi_map.py VALSALVA MPIEXEC DECK WORK
 
 Runs map_study.lua in one process, then under `MPIEXEC -n 2 --oversubscribe`, and compares the
-numbers bit for bit (%a); then again under MPI with the one-process run's cache, where every run must
+numbers (map cases, a run outside the map, a C1 search's evaluated points and answer) bit for bit
+(%a); then again under MPI with the one-process run's cache, where every run must
 come from that cache. Also checks that the cases ran on both ranks (case i on rank (i-1) mod 2), that
 the script's print and io.open file come from rank 0 only.
 """
@@ -47,16 +48,18 @@ single, _ = run("single", "cache_single", mpi=False)
 spread, ranks = run("mpi", "cache_mpi", mpi=True)
 if ranks != {"ranks": [0, 1, 0, 1], "world": 2}:
     failures.append(f"cases not spread over the 2 ranks: {ranks}")
-for key in ("values", "base"):
+if single["search"]["runs"] < 4:  # the start, two batches of two steps, the interpolated C1 at least
+    failures.append(f"the C1 search should take several runs: {single['search']}")
+for key in ("values", "base", "search"):
     if single[key] != spread[key]:
         failures.append(f"{key}: one process {single[key]} != 2 ranks {spread[key]}")
 if any(single["cached"]) or any(spread["cached"]) or single["base_cached"] or spread["base_cached"]:
     failures.append("fresh caches should hold nothing: " + json.dumps([single, spread]))
 shared, _ = run("mpi_shared_cache", "cache_single", mpi=True)
-if shared["values"] != single["values"] or shared["base"] != single["base"]:
+if any(shared[k] != single[k] for k in ("values", "base", "search")):
     failures.append("2 ranks on the one-process cache give other numbers")
 if not all(shared["cached"]) or not shared["base_cached"]:
     failures.append(f"2 ranks did not reuse the one-process cache: {shared['cached']} {shared['base_cached']}")
 if failures:
     sys.exit("\n".join(failures))
-print("mpi map: 2 ranks = 1 process (4 cases + 1 run, bit for bit), cache shared")
+print(f"mpi map: 2 ranks = 1 process bit for bit (4 cases, 1 run, a C1 search of {single['search']['runs']} runs), cache shared")
