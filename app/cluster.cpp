@@ -83,7 +83,10 @@ int on_rank0(lua_State* L) {
   packet = broadcast(std::move(packet));
   lua_settop(L, 0);
   if (packet.empty() || packet.front() != 'O') {
+    // The binding's own message lacks the script's file:line (its caller was this C function).
+    luaL_where(L, 1);
     lua_pushstring(L, packet.empty() ? "valsalva: no answer from rank 0" : packet.c_str() + 1);
+    lua_concat(L, 2);
     return lua_error(L);
   }
   deserialize_value(L, packet, 1);
