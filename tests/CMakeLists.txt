@@ -27,8 +27,10 @@ foreach(area_dir ${TEST_AREAS})
         VALSALVA_SHARED_DIR="${VALSALVA_SHARED_DIR}"
         VALSALVA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
         VALSALVA_BINARY="$<TARGET_FILE:valsalva>")
+      # Passive OpenMP waiting, as the valsalva executable sets for itself (app/main.cpp): the test
+      # binaries run the solver in their own process, often beside other tests (ctest -j).
       gtest_discover_tests(test_${area} WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60
-                           PROPERTIES LABELS ${area})
+                           PROPERTIES LABELS ${area} ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
     endif()
     # Script tests (python/shell) an area registers itself.
     if(EXISTS ${area_dir}/CMakeLists.txt)
