@@ -1,18 +1,20 @@
 # The valsalva executable: CLI (CLI11) and the embedded Lua 5.4 API.
 file(GLOB APP_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(REMOVE_ITEM APP_LIB_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
-if(NOT APP_LIB_SOURCES)
-  set(APP_LIB_SOURCES ${PROJECT_SOURCE_DIR}/cmake/empty.cpp)
-endif()
-add_library(valsalva_app STATIC ${APP_LIB_SOURCES})
+list(REMOVE_ITEM APP_LIB_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cluster.cpp)
+# app/cluster.cpp (valsalva.map over the ranks of `mpirun -n N valsalva script ...`) is a target of its
+# own: switching -DVALSALVA_MPI in a built tree compiles that one file and relinks.
+add_library(valsalva_cluster OBJECT ${CMAKE_CURRENT_SOURCE_DIR}/cluster.cpp)
+target_include_directories(valsalva_cluster PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(valsalva_cluster PRIVATE valsalva_solver valsalva_parser PkgConfig::LUA fmt::fmt)
+add_library(valsalva_app STATIC ${APP_LIB_SOURCES} $<TARGET_OBJECTS:valsalva_cluster>)
 target_include_directories(valsalva_app PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(valsalva_app PUBLIC valsalva_solver valsalva_valve valsalva_cdb valsalva_parser
                       CLI11::CLI11 PkgConfig::LUA fmt::fmt Threads::Threads)
 if(VALSALVA_MPI)
-  # app/cluster.cpp: valsalva.map over the ranks of `mpirun -n N valsalva script ...`.
   find_package(MPI REQUIRED COMPONENTS CXX)
-  target_link_libraries(valsalva_app PUBLIC MPI::MPI_CXX)
-  target_compile_definitions(valsalva_app PRIVATE VALSALVA_MPI)
+  target_compile_definitions(valsalva_cluster PRIVATE VALSALVA_MPI OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
+  target_include_directories(valsalva_cluster PRIVATE ${MPI_CXX_INCLUDE_DIRS})
+  target_link_libraries(valsalva_app PUBLIC ${MPI_CXX_LIBRARIES})
 endif()
 
 # The bundled data (app/data_dir.cpp): <bin>/<this>/ in an install, the source tree for a binary in this
