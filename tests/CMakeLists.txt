@@ -2,6 +2,8 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Reference files: the copies in tests/data (those whose licence allows, see its SOURCES.md), else this
+# folder; tests that need a file in neither skip (tests/test_data.hpp, tests/test_data.py).
 set(VALSALVA_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared reference material")
 
 # Areas that only need one library link just that (so they build while other layers change).
@@ -23,6 +25,7 @@ foreach(area_dir ${TEST_AREAS})
         target_link_libraries(test_${area} PRIVATE valsalva_app GTest::gtest GTest::gtest_main)
         add_dependencies(test_${area} valsalva)
       endif()
+      target_include_directories(test_${area} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
       target_compile_definitions(test_${area} PRIVATE
         VALSALVA_SHARED_DIR="${VALSALVA_SHARED_DIR}"
         VALSALVA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -36,3 +39,4 @@ foreach(area_dir ${TEST_AREAS})
     endif()
   endif()
 endforeach()
+

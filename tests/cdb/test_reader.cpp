@@ -10,6 +10,7 @@
 #include "json.hpp"
 #include "parser/cdb/fortran.hpp"
 #include "parser/cdb/reader.hpp"
+#include "test_data.hpp"
 
 namespace {
 
@@ -17,8 +18,7 @@ using namespace valsalva::cdb;
 using valsalva::cdbtest::E;
 using valsalva::cdbtest::N;
 namespace json = valsalva::testjson;
-
-const std::string kCorpus = VALSALVA_SHARED_DIR "/corpus";
+namespace td = valsalva::test_data;
 
 /// The error message read_cdb_text throws for `text`, or "" if it reads.
 std::string read_error(const std::string& text, std::uint32_t* line = nullptr) {
@@ -40,23 +40,32 @@ const CdbNode* node(const CdbModel& m, Id id) {
 // ---- corpus ---------------------------------------------------------------------------------
 
 TEST(CdbCorpus, EveryFileHasAnExpectation) {
-  json::Value ex = json::parse_file(kCorpus + "/expectations.json");
-  int files = 0;
-  for (const auto& f : std::filesystem::directory_iterator(kCorpus + "/ansys")) {
-    std::string key = "ansys/" + f.path().filename().string();
-    ASSERT_TRUE(ex.has(key)) << key;
-    EXPECT_EQ(ex[key]["expect"].string, "translate") << key;
-    ++files;
+  VALSALVA_DATA_FILE(expectations, "corpus/expectations.json");
+  json::Value ex = json::parse_file(expectations);
+  const std::vector<std::string> dirs = td::all("corpus/ansys");  // the vendored copy and the shared one
+  if (dirs.empty()) VALSALVA_SKIP_OR_FAIL_(td::how_to_provide("corpus/ansys"));
+  for (const std::string& dir : dirs) {
+    int files = 0;
+    for (const auto& f : std::filesystem::directory_iterator(dir)) {
+      std::string key = "ansys/" + f.path().filename().string();
+      ASSERT_TRUE(ex.has(key)) << key;
+      EXPECT_EQ(ex[key]["expect"].string, "translate") << key;
+      ++files;
+    }
+    EXPECT_EQ(files, 10) << dir;
   }
-  EXPECT_EQ(files, 10);
 }
 
 TEST(CdbCorpus, CountsMatchExpectations) {
-  json::Value ex = json::parse_file(kCorpus + "/expectations.json");
+  VALSALVA_DATA_FILE(expectations, "corpus/expectations.json");
+  json::Value ex = json::parse_file(expectations);
+  td::Files files;
   for (const auto& [key, want] : ex.object) {
     if (key.rfind("ansys/", 0) != 0) continue;
     SCOPED_TRACE(key);
-    CdbModel m = read_cdb(kCorpus + "/" + key);
+    const std::string path = files("corpus/" + key);
+    if (path.empty()) continue;
+    CdbModel m = read_cdb(path);
     EXPECT_EQ(m.nodes.size(), static_cast<std::size_t>(want["nodes"].number));
     EXPECT_EQ(m.elements.size(), static_cast<std::size_t>(want["elements"].number));
     std::map<std::string, std::size_t> by_name = element_count_by_name(m);
@@ -70,16 +79,21 @@ TEST(CdbCorpus, CountsMatchExpectations) {
       want_comps[name] = static_cast<std::size_t>(n.number);
     EXPECT_EQ(comps, want_comps);
   }
+  VALSALVA_SKIP_UNLESS_COMPLETE(files);
 }
 
 // The manifest's independently computed facts that expectations.json does not repeat: element type
 // tables, entity kinds and items as written, nodes per element.
 TEST(CdbCorpus, DetailsMatchManifest) {
-  json::Value man = json::parse_file(kCorpus + "/manifest.json");
+  VALSALVA_DATA_FILE(manifest, "corpus/manifest.json");
+  json::Value man = json::parse_file(manifest);
+  td::Files files;
   for (const auto& [key, facts] : man["files"].object) {
     if (facts["kind"].string != "ansys_cdb") continue;
     SCOPED_TRACE(key);
-    CdbModel m = read_cdb(kCorpus + "/" + key);
+    const std::string path = files("corpus/" + key);
+    if (path.empty()) continue;
+    CdbModel m = read_cdb(path);
     ASSERT_EQ(m.types.size(), facts["element_types"].object.size());
     for (const auto& [itype, t] : facts["element_types"].object) {
       const ElementType* et = m.type(std::stoi(itype));
@@ -108,11 +122,13 @@ TEST(CdbCorpus, DetailsMatchManifest) {
     for (const CdbNode& n : m.nodes) max_id = std::max<std::size_t>(max_id, n.id);
     EXPECT_EQ(max_id, static_cast<std::size_t>(facts["nblocks"].array[0]["max_node_id"].number));
   }
+  VALSALVA_SKIP_UNLESS_COMPLETE(files);
 }
 
 TEST(CdbCorpus, SpotValues) {
   // Turek-Hron: ETBLOCK, CRLF, rows with two coordinates (the third is 0), MPDATA,UNBL.
-  CdbModel t = read_cdb(kCorpus + "/ansys/exdata_turek_hron_etblock.cdb");
+  VALSALVA_DATA_FILE(t_path, "corpus/ansys/exdata_turek_hron_etblock.cdb");
+  CdbModel t = read_cdb(t_path);
   const CdbNode* n1 = node(t, 1);
   ASSERT_NE(n1, nullptr);
   EXPECT_EQ(n1->x[0], 9.6973296270000E-002);
@@ -128,7 +144,8 @@ TEST(CdbCorpus, SpotValues) {
   EXPECT_EQ(t.elements[0].nodes[19], 1318);
 
   // Erno: a row with a single coordinate, RLBLOCK, /TITLE, CMBLOCK range 82..90.
-  CdbModel e = read_cdb(kCorpus + "/ansys/pymapdl_erno_solid70_surf152.cdb");
+  VALSALVA_DATA_FILE(e_path, "corpus/ansys/pymapdl_erno_solid70_surf152.cdb");
+  CdbModel e = read_cdb(e_path);
   const CdbNode* n65 = node(e, 65);
   ASSERT_NE(n65, nullptr);
   EXPECT_EQ(n65->x[0], 8.5736514974659E-002);
@@ -142,7 +159,8 @@ TEST(CdbCorpus, SpotValues) {
   EXPECT_EQ(misc->ids, (std::vector<Id>{82, 83, 84, 85, 86, 87, 88, 89, 90}));
 
   // HyperMesh: RLBLOCK continued on a second line (12 values), MPDATA without spaces.
-  CdbModel h = read_cdb(kCorpus + "/ansys/pymapdl_hypermesh_shell181.cdb");
+  VALSALVA_DATA_FILE(h_path, "corpus/ansys/pymapdl_hypermesh_shell181.cdb");
+  CdbModel h = read_cdb(h_path);
   ASSERT_NE(h.real(1), nullptr);
   EXPECT_EQ(h.real(1)->values.size(), 12u);
   EXPECT_EQ(h.real(1)->values[0], 0.375);
@@ -150,7 +168,8 @@ TEST(CdbCorpus, SpotValues) {
   EXPECT_EQ(h.material(1)->find("DENS")->value, 2.57e-9);
 
   // class40: SECBLOCK layers, PRXY, sections referenced by the shells.
-  CdbModel c = read_cdb(kCorpus + "/ansys/exdata_class40_shell181_beam188.cdb");
+  VALSALVA_DATA_FILE(c_path, "corpus/ansys/exdata_class40_shell181_beam188.cdb");
+  CdbModel c = read_cdb(c_path);
   ASSERT_NE(c.section(2), nullptr);
   EXPECT_EQ(c.section(2)->type, "SHELL");
   EXPECT_DOUBLE_EQ(c.section(2)->shell_thickness(), 0.001);
@@ -160,7 +179,8 @@ TEST(CdbCorpus, SpotValues) {
   EXPECT_EQ(c.types.at(1).keyopt.at(3), 2);  // KEYOP,1,3,2 (CDWRITE's spelling of KEYOPT)
 
   // Mixed: 10-node tets whose continuation line carries a missing (0) mid-side node.
-  CdbModel x = read_cdb(kCorpus + "/ansys/pymapdl_mixed_solid45_95_92.cdb");
+  VALSALVA_DATA_FILE(x_path, "corpus/ansys/pymapdl_mixed_solid45_95_92.cdb");
+  CdbModel x = read_cdb(x_path);
   bool found = false;
   for (const CdbElement& el : x.elements)
     if (el.id == 299054) {
@@ -171,7 +191,8 @@ TEST(CdbCorpus, SpotValues) {
     }
   EXPECT_TRUE(found);
   // Prime: MP commands with inline comments, /UNITS.
-  CdbModel p = read_cdb(kCorpus + "/ansys/exdata_prime_hex_nblock3.cdb");
+  VALSALVA_DATA_FILE(p_path, "corpus/ansys/exdata_prime_hex_nblock3.cdb");
+  CdbModel p = read_cdb(p_path);
   EXPECT_EQ(p.material(1)->find("EX")->value, 200000000000.0);
   EXPECT_EQ(p.material(1)->find("NUXY")->value, 0.3);
   EXPECT_EQ(p.units, "MKS");

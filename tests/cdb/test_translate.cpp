@@ -21,6 +21,7 @@
 #include "parser/cdb/translate.hpp"
 #include "parser/diagnostics.hpp"
 #include "parser/reader.hpp"
+#include "test_data.hpp"
 
 namespace {
 
@@ -30,8 +31,6 @@ using valsalva::cdbtest::N;
 namespace deck = valsalva::deck;
 namespace fs = std::filesystem;
 namespace json = valsalva::testjson;
-
-const std::string kCorpus = VALSALVA_SHARED_DIR "/corpus";
 
 /// A fresh folder for one test's files.
 fs::path scratch(const std::string& name) {
@@ -126,12 +125,14 @@ TEST(CdbGeometry, VolumesOfUnitShapes) {
 // ---- corpus ----------------------------------------------------------------------------------
 
 TEST(CdbTranslateCorpus, CountsDeckReadBackAndGeometry) {
-  json::Value ex = json::parse_file(kCorpus + "/expectations.json");
+  VALSALVA_DATA_FILE(expectations, "corpus/expectations.json");
+  VALSALVA_DATA_FILE(ansys, "corpus/ansys");
+  json::Value ex = json::parse_file(expectations);
   fs::path dir = scratch("corpus");
   std::cout << fmt::format("{:<42} {:>6} {:>7} {:>7} {:>7} {:>8}  {}\n", "file", "nodes", "corner",
                            "solids", "shells", "skipped", "sets");
   int files = 0;
-  for (const auto& entry : fs::directory_iterator(kCorpus + "/ansys")) {
+  for (const auto& entry : fs::directory_iterator(ansys)) {
     const std::string key = "ansys/" + entry.path().filename().string();
     SCOPED_TRACE(key);
     const json::Value& want = ex[key];
@@ -258,7 +259,8 @@ TEST(CdbTranslateCorpus, DegenerateShapes) {
   for (const char* file : {"mapdlarchive_beam186_dos_crlf.cdb", "pymapdl_mixed_solid45_95_92.cdb",
                            "pymapdl_sector_solid185_mesh200.cdb"}) {
     SCOPED_TRACE(file);
-    CdbModel m = read_cdb(kCorpus + "/ansys/" + file);
+    VALSALVA_DATA_FILE(path, std::string("corpus/ansys/") + file);
+    CdbModel m = read_cdb(path);
     std::map<std::string, std::size_t> want;
     for (const CdbElement& e : m.elements) {
       const ElementInfo* info = element_info(m.type(e.type)->number);
@@ -296,7 +298,8 @@ TEST(CdbTranslateCorpus, ComponentPartsAndSegments) {
   TranslateOptions opt;
   opt.part_by = PartBy::Component;
   opt.segments = {"ECOMP1"};
-  CdbModel m = read_cdb(kCorpus + "/ansys/pymapdl_hexbeam_solid186.cdb");
+  VALSALVA_DATA_FILE(path, "corpus/ansys/pymapdl_hexbeam_solid186.cdb");
+  CdbModel m = read_cdb(path);
   Translation t = translate(m, opt);
   // ECOMP1 = 17..18, 21..40 and ECOMP2 = 1..20, 23..24 share 17, 18, 23, 24: the first component
   // in the file wins, so ECOMP2's part has 18 elements; together they cover all 40.

@@ -1,5 +1,6 @@
 // Compares the shape of the healthy waveform with the ISO 5840-1 reference LV and aortic pressure
-// (digitised, /work/shared/reference/waveforms, see its SOURCES.md).
+// (digitised, shared/reference/waveforms, see its SOURCES.md; no licence to vendor it, so the tests
+// skip without the shared folder).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -7,6 +8,7 @@
 #include <vector>
 
 #include "csv.hpp"
+#include "test_data.hpp"
 #include "valve/circulation.hpp"
 #include "valve/circulation_cases.hpp"
 
@@ -64,9 +66,10 @@ struct Reference {
   Periodic lv, ao, ao_scaled;
 };
 
-Reference iso5840() {
-  const auto t = vc::test::read_csv(std::string(VALSALVA_SHARED_DIR) +
-                                    "/reference/waveforms/iso5840_digitized_lv_ao_pressure.csv");
+constexpr const char* kIso5840 = "reference/waveforms/iso5840_digitized_lv_ao_pressure.csv";
+
+Reference iso5840(const std::string& csv) {
+  const auto t = vc::test::read_csv(csv);
   Reference r;
   const auto time = t.column("t_s");
   const double period = time.back();  // the last row repeats the first one period later
@@ -105,7 +108,8 @@ constexpr double kAoScaledBoundMmHg = 6;
 }  // namespace
 
 TEST(CirculationReference, HealthyShapeMatchesIso5840) {
-  const Reference ref = iso5840(), mod = model();
+  VALSALVA_DATA_FILE(csv, kIso5840);
+  const Reference ref = iso5840(csv), mod = model();
   // Time normalised by each period; phase 0 at each LV upstroke (the ISO beat starts at another
   // point of the cycle than ours).
   const double ref0 = ref.lv.upstroke_phase(), mod0 = mod.lv.upstroke_phase();
@@ -122,7 +126,8 @@ TEST(CirculationReference, HealthyShapeMatchesIso5840) {
 }
 
 TEST(CirculationReference, BoundsRejectAShiftedWaveform) {
-  const Reference ref = iso5840(), mod = model();
+  VALSALVA_DATA_FILE(csv, kIso5840);
+  const Reference ref = iso5840(csv), mod = model();
   const double ref0 = ref.lv.upstroke_phase(), mod0 = mod.lv.upstroke_phase() + 0.05;
   EXPECT_GT(
       rms(min_max_normalised(on_grid(ref.lv, ref0)), min_max_normalised(on_grid(mod.lv, mod0))),

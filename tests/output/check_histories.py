@@ -122,7 +122,7 @@ def elout(C, d):
 
 
 def main():
-    fixture, shared, tools, work = args()
+    fixture, shared, tools, work = args(need_tools=False)
     run([fixture, "histories", work])
     C = Checker()
     for f in ("glstat", "matsum", "nodout", "elout"):

@@ -14,6 +14,7 @@ import sys
 sys.dont_write_bytecode = True
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from output_check_common import Checker, args, close, json_of, run  # noqa: E402
+from test_data import Files  # noqa: E402
 
 PY = "/usr/bin/python3"
 SAMPLES = ["ansys_solid_tets", "ansys_solid_beam_extra64", "lasso_simple_d3plot_shells", "lasso_beamip_beam",
@@ -23,10 +24,10 @@ SAMPLES = ["ansys_solid_tets", "ansys_solid_beam_extra64", "lasso_simple_d3plot_
 def main():
     fixture, shared, tools, work = args()
     C = Checker()
+    files = Files(shared)
     for name in SAMPLES:
-        root = os.path.join(shared, "reference", "d3plot", name, "d3plot")
-        C.expect(os.path.isfile(root), "%s: sample missing" % root)
-        if not os.path.isfile(root):
+        root = files("reference/d3plot/%s/d3plot" % name)
+        if root is None:
             continue
         ours = json.loads(run([fixture, "dump", root]).stdout)
         raw = json_of(run([PY, os.path.join(tools, "d3plot_raw.py"), root, "--json"]).stdout)
@@ -63,7 +64,7 @@ def main():
         head = [r for r in recs if r["type"] == 90000]
         if head:
             C.expect(ours["title"] == head[0]["text"], "%s: title ours %r raw %r" % (name, ours["title"], head[0]["text"]))
-    C.close("check_samples")
+    C.close("check_samples", files)
 
 
 if __name__ == "__main__":

@@ -6,18 +6,18 @@ import shutil
 import subprocess
 import sys
 
-SKIP = 77  # ctest SKIP_RETURN_CODE
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from test_data import SKIP, require  # noqa: E402
 
 
-def args():
+def args(need_tools=True):
+    """FIXTURE SHARED_DIR WORK_DIR, and the folder of the shared d3plot tools (d3plot_raw.py,
+    d3plot_check.py; not vendored: their authors gave them no licence), skipping without them."""
     if len(sys.argv) != 4:
         print("usage: %s FIXTURE SHARED_DIR WORK_DIR" % sys.argv[0], file=sys.stderr)
         sys.exit(2)
     fixture, shared, work = sys.argv[1:]
-    tools = os.path.join(shared, "tools")
-    if not os.path.isfile(os.path.join(tools, "d3plot_raw.py")):
-        print("FAIL: no d3plot_raw.py under %s (set VALSALVA_SHARED_DIR)" % tools)
-        sys.exit(1)
+    tools = os.path.dirname(require("tools/d3plot_raw.py", shared)) if need_tools else None
     shutil.rmtree(work, ignore_errors=True)
     os.makedirs(work)
     return fixture, shared, tools, work
@@ -71,13 +71,16 @@ class Checker:
         if not cond:
             self.failures.append(what)
 
-    def close(self, name):
+    def close(self, name, files=None):
+        """Exit 1 on a failure, else skipped when some of `files` (test_data.Files) were missing."""
         for f in self.failures[:40]:
             print("FAIL:", f)
         if self.failures:
             print("%s: %d of %d checks failed" % (name, len(self.failures), self.checks))
             sys.exit(1)
         print("%s: %d checks passed" % (name, self.checks))
+        if files is not None:
+            files.skip_unless_complete()
         sys.exit(0)
 
 

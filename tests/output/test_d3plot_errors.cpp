@@ -11,6 +11,7 @@
 
 #include "solver/output/d3plot_reader.hpp"
 #include "solver/output/d3plot_writer.hpp"
+#include "test_data.hpp"
 #include "test_model.hpp"
 
 namespace valsalva::output {
@@ -76,8 +77,7 @@ TEST(D3plotReaderErrors, TruncatedRootFileNamesTheSection) {
 
 TEST(D3plotReaderErrors, TruncatedRealSampleIsAnErrorToo) {
   TempDir dir("truncated_sample");
-  const std::string src = std::string(VALSALVA_SHARED_DIR) + "/reference/d3plot/ansys_solid_tets/d3plot";
-  if (!std::filesystem::exists(src)) GTEST_SKIP() << "missing " << src;
+  VALSALVA_DATA_FILE(src, "reference/d3plot/ansys_solid_tets/d3plot");
   std::vector<char> root = bytes_of(src);
   root.resize(20000);  // inside the solid connectivity
   put(dir / "d3plot", root);

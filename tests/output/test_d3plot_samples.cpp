@@ -1,4 +1,4 @@
-// The reader on the six real LS-DYNA families in shared/reference/d3plot (figures from their READMEs and
+// The reader on the six real LS-DYNA families of reference/d3plot (figures from their READMEs and
 // an independent decode), including the two VTK 9.1 cannot read (EXTRA = 64) and IT != 0.
 #include <gtest/gtest.h>
 
@@ -8,16 +8,13 @@
 
 #include "solver/output/d3plot_reader.hpp"
 #include "solver/output/element_shape.hpp"
+#include "test_data.hpp"
 
 namespace valsalva::output {
 namespace {
 
-std::string sample(const std::string& name) {
-  return std::string(VALSALVA_SHARED_DIR) + "/reference/d3plot/" + name + "/d3plot";
-}
-
-#define REQUIRE_SAMPLE(path)                                                      \
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << "missing sample " << path;
+/// The family's root file inside the shared folder (vendored in tests/data too, see its SOURCES.md).
+std::string sample(const std::string& name) { return "reference/d3plot/" + name + "/d3plot"; }
 
 double max_displacement(const D3plotStateData& d) {
   double m = 0.0;
@@ -45,10 +42,11 @@ const Expected kSamples[] = {
 };
 
 TEST(D3plotSamples, CountsTimesAndLastDisplacementMatchTheReadmes) {
+  test_data::Files files;
   for (const Expected& e : kSamples) {
     SCOPED_TRACE(e.name);
-    const std::string path = sample(e.name);
-    REQUIRE_SAMPLE(path);
+    const std::string path = files(sample(e.name));
+    if (path.empty()) continue;
     const D3plotReader r(path);
     const D3plotGeometry& g = r.geometry();
     EXPECT_EQ(g.node_count(), e.nodes);
@@ -68,11 +66,11 @@ TEST(D3plotSamples, CountsTimesAndLastDisplacementMatchTheReadmes) {
     for (auto x : last.solid_deleted) EXPECT_EQ(x, 0);
     EXPECT_TRUE(r.warnings().empty()) << (r.warnings().empty() ? "" : r.warnings()[0]);
   }
+  VALSALVA_SKIP_UNLESS_COMPLETE(files);
 }
 
 TEST(D3plotSamples, AnsysTetsAreDegenerateHexahedraWithADeletionTable) {
-  const std::string path = sample("ansys_solid_tets");
-  REQUIRE_SAMPLE(path);
+  VALSALVA_DATA_FILE(path, sample("ansys_solid_tets"));
   const D3plotReader r(path);
   EXPECT_EQ(r.layout().mdlopt, 2);
   EXPECT_EQ(r.control().release, "R100");
@@ -87,8 +85,7 @@ TEST(D3plotSamples, AnsysTetsAreDegenerateHexahedraWithADeletionTable) {
 }
 
 TEST(D3plotSamples, AnsysBeamExtra64HasSolidStrainsAndBeamHistory) {
-  const std::string path = sample("ansys_solid_beam_extra64");
-  REQUIRE_SAMPLE(path);
+  VALSALVA_DATA_FILE(path, sample("ansys_solid_beam_extra64"));
   const D3plotReader r(path);
   const D3plotLayout& L = r.layout();
   EXPECT_EQ(L.extra, 64);
@@ -106,8 +103,7 @@ TEST(D3plotSamples, AnsysBeamExtra64HasSolidStrainsAndBeamHistory) {
 }
 
 TEST(D3plotSamples, LassoSolidIntHasEightGaussPointsFiveShellLayersAndMassScaling) {
-  const std::string path = sample("lasso_solid_int_extra64");
-  REQUIRE_SAMPLE(path);
+  VALSALVA_DATA_FILE(path, sample("lasso_solid_int_extra64"));
   const D3plotReader r(path);
   const D3plotLayout& L = r.layout();
   EXPECT_EQ(L.solid.points, 8);
@@ -127,8 +123,7 @@ TEST(D3plotSamples, LassoSolidIntHasEightGaussPointsFiveShellLayersAndMassScalin
 }
 
 TEST(D3plotSamples, LassoNodeTemperaturesWithoutCoordinates) {
-  const std::string path = sample("lasso_node_temperature_shells");
-  REQUIRE_SAMPLE(path);
+  VALSALVA_DATA_FILE(path, sample("lasso_node_temperature_shells"));
   const D3plotReader r(path);
   EXPECT_EQ(r.control().at(kWordIt), 1);
   EXPECT_EQ(r.geometry().parts[0].id, 1000000);
@@ -149,10 +144,8 @@ TEST(D3plotSamples, LassoNodeTemperaturesWithoutCoordinates) {
 }
 
 TEST(D3plotSamples, LassoShellsAndBeamRecords) {
-  const std::string shells = sample("lasso_simple_d3plot_shells");
-  const std::string beam = sample("lasso_beamip_beam");
-  REQUIRE_SAMPLE(shells);
-  REQUIRE_SAMPLE(beam);
+  VALSALVA_DATA_FILE(shells, sample("lasso_simple_d3plot_shells"));
+  VALSALVA_DATA_FILE(beam, sample("lasso_beamip_beam"));
   const D3plotReader r(shells);
   EXPECT_EQ(r.layout().nv2d, 102);
   EXPECT_EQ(r.layout().istrn, 1);

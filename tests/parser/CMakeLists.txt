@@ -2,4 +2,4 @@
 add_test(NAME corpus_expectations
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/corpus_check.py $<TARGET_FILE:valsalva>
                  ${VALSALVA_SHARED_DIR})
-set_tests_properties(corpus_expectations PROPERTIES LABELS parser TIMEOUT 600)
+set_tests_properties(corpus_expectations PROPERTIES LABELS parser SKIP_RETURN_CODE 77 TIMEOUT 600)

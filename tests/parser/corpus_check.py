@@ -1,19 +1,26 @@
 #!/usr/bin/env python3
-"""Every entry deck of the shared corpus behaves as corpus/expectations.json says.
+"""Every entry deck of the corpus behaves as corpus/expectations.json says.
 
 Runs `valsalva check --json` on each deck and checks the exit status, that stdout is exactly one
 JSON object, the counts of decks marked "ok" (computed independently, see corpus/manifest.json),
 that errors carry a file:line location, and that keyword counts match the manifest for single-file
-decks. Usage: corpus_check.py VALSALVA SHARED_DIR
+decks. The decks are the copies in tests/data where their licence allowed vendoring, else those of the
+shared folder (skipped, naming them, without it). Usage: corpus_check.py VALSALVA SHARED_DIR
 """
 import json
+import os
 import re
 import subprocess
 import sys
 
+sys.dont_write_bytecode = True
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from test_data import Files, require  # noqa: E402
+
 valsalva, shared = sys.argv[1], sys.argv[2]
-expect = json.load(open(f"{shared}/corpus/expectations.json"))
-manifest = json.load(open(f"{shared}/corpus/manifest.json"))["files"]
+expect = json.load(open(require("corpus/expectations.json", shared)))
+manifest = json.load(open(require("corpus/manifest.json", shared)))["files"]
+files = Files(shared)
 located = re.compile(r"^\S+:\d+: error: .+", re.M)
 failures = []
 
@@ -25,7 +32,9 @@ def fail(name, why):
 for name, exp in expect.items():
     if not name.startswith("dyna/"):
         continue
-    path = f"{shared}/corpus/{name}"
+    path = files(f"corpus/{name}")
+    if path is None:
+        continue
     try:
         p = subprocess.run([valsalva, "check", "--json", path], capture_output=True, text=True, timeout=120,
                            errors="replace")
@@ -72,4 +81,5 @@ for name, exp in expect.items():
 if failures:
     print("\n".join(failures))
     sys.exit(1)
+files.skip_unless_complete()
 print("all corpus decks behave as expected")

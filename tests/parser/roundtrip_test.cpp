@@ -6,14 +6,17 @@
 #include <fstream>
 
 #include "parser/writer.hpp"
+#include "test_data.hpp"
 #include "test_util.hpp"
 
 using namespace valsalva::deck;
 
 namespace {
 
+namespace td = valsalva::test_data;
+
 std::vector<std::string> corpus_decks() {
-  // Every entry deck of the corpus (the files expectations.json names).
+  // Every entry deck of the corpus (the files expectations.json names), relative to corpus/.
   return {"dyna/dynakw_airfilled_sphere.k", "dyna/dynakw_fn_rubber_element.k", "dyna/dynakw_set_variants.k",
           "dyna/exdata_bird_strike_wb.k", "dyna/exdata_john_reid_pipe_mesh.k", "dyna/exdata_taylor_bar_mesh.k",
           "dyna/exdata_yaris_implicit_controls.k", "dyna/lsdmr_bird_sph_impact.k", "dyna/lsdmr_birdball.k",
@@ -42,10 +45,13 @@ Deck reread(const std::string& text, const std::string& name, Diagnostics& diag,
 }  // namespace
 
 TEST(RoundTrip, EveryCorpusDeckIsIdentity) {
+  td::Files files;
   for (const auto& rel : corpus_decks()) {
     SCOPED_TRACE(rel);
+    const std::string path = files("corpus/" + rel);
+    if (path.empty()) continue;
     Diagnostics diag(1000);
-    Deck d = read_deck(vt::corpus(rel), diag, {.resolve = false});
+    Deck d = read_deck(path, diag, {.resolve = false});
     const std::string text = deck_to_text(d);
     Diagnostics d2(1000);
     Deck back = reread(text, "/tmp/roundtrip.k", d2, false);
@@ -61,13 +67,17 @@ TEST(RoundTrip, EveryCorpusDeckIsIdentity) {
     // And a second trip gives the same text.
     EXPECT_EQ(deck_to_text(back), text);
   }
+  VALSALVA_SKIP_UNLESS_COMPLETE(files);
 }
 
 TEST(FormatEquivalence, FixedFreeLongGiveTheSameDeck) {
+  td::Files files;
   for (const auto& rel : clean_decks()) {
     SCOPED_TRACE(rel);
+    const std::string path = files("corpus/" + rel);
+    if (path.empty()) continue;
     Diagnostics diag(1000);
-    Deck d = read_deck(vt::corpus(rel), diag);
+    Deck d = read_deck(path, diag);
     ASSERT_TRUE(diag.ok()) << vt::messages(diag);
     for (auto fmt : {WriteOptions::Format::Fixed, WriteOptions::Format::Free, WriteOptions::Format::Long}) {
       SCOPED_TRACE(static_cast<int>(fmt));
@@ -81,14 +91,18 @@ TEST(FormatEquivalence, FixedFreeLongGiveTheSameDeck) {
       EXPECT_TRUE(same_model(d, back, &why)) << why;
     }
   }
+  VALSALVA_SKIP_UNLESS_COMPLETE(files);
 }
 
 TEST(FormatEquivalence, ParametersAndIncludesGiveTheSameDeck) {
+  td::Files files;
   for (const auto& rel : {std::string("dyna/lsdmr_joint_screw.k"), std::string("dyna/pydyna_node_sets_solid.k"),
                           std::string("dyna/lsdmr_birdball.k")}) {
     SCOPED_TRACE(rel);
+    const std::string path = files("corpus/" + rel);
+    if (path.empty()) continue;
     Diagnostics diag(1000);
-    Deck d = read_deck(vt::corpus(rel), diag);
+    Deck d = read_deck(path, diag);
     ASSERT_TRUE(diag.ok());
 
     // Parameters: every given real field of every material becomes a parameter reference.
@@ -137,6 +151,7 @@ TEST(FormatEquivalence, ParametersAndIncludesGiveTheSameDeck) {
     EXPECT_EQ(split.files.size(), 3u);
     EXPECT_TRUE(same_model(d, split, &why)) << why;
   }
+  VALSALVA_SKIP_UNLESS_COMPLETE(files);
 }
 
 TEST(FormatEquivalence, HandWrittenVariantsOfOneModel) {

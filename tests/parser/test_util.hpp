@@ -11,9 +11,6 @@
 
 namespace vt {
 
-inline std::string shared_dir() { return VALSALVA_SHARED_DIR; }
-inline std::string corpus(const std::string& rel) { return shared_dir() + "/corpus/" + rel; }
-
 /// A fresh folder under the system temp dir, removed when the object dies.
 struct TempDir {
   std::filesystem::path path;
