@@ -40,3 +40,7 @@ foreach(area_dir ${TEST_AREAS})
   endif()
 endforeach()
 
+# The vendored copies are named in tests/data/SOURCES.md and identical to the shared originals.
+add_test(NAME vendored_data
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_vendored.py ${VALSALVA_SHARED_DIR})
+set_tests_properties(vendored_data PROPERTIES LABELS data SKIP_RETURN_CODE 77)
