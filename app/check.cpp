@@ -118,7 +118,7 @@ void print_keywords(std::ostream& os, bool markdown, bool fields) {
         }
         os << fmt::format(" {}({}{}", f.name, type_name(f.type), f.width);
         if (f.type != FieldType::Text && f.def != 0) os << fmt::format("={}", f.def);
-        os << ")";
+        os << (f.unimplemented.empty() ? ")" : " default only)");
       }
       os << "\n";
     }

@@ -17,6 +17,11 @@ inline FieldSpec A(std::string_view name, std::uint8_t width = 10, std::string_v
 }
 /// An unused column (kept so that positions match the manual).
 inline FieldSpec Unused(std::uint8_t width = 10) { return {"-", width, FieldType::Text, 0, Unit::None, {}}; }
+/// A field run reads but does not implement (`what` it does): a value other than its default is refused.
+inline FieldSpec NotRun(FieldSpec f, std::string_view what) {
+  f.unimplemented = what;
+  return f;
+}
 inline FieldSpec W(FieldSpec f, std::uint8_t width) {
   f.width = width;
   return f;

@@ -5,6 +5,8 @@
 #include <mutex>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
 namespace valsalva::deck {
 
 std::string_view unit_name(Unit u) {
@@ -57,6 +59,12 @@ std::string_view category_name(Category c) {
     case Category::Other: return "other";
   }
   return "other";
+}
+
+std::string unimplemented_value(const FieldSpec& f, double value) {
+  if (f.unimplemented.empty() || value == f.def) return {};
+  return fmt::format("field {} = {:g}: {} is not implemented by run; expected {:g} (the default, or blank)", f.name,
+                     value, f.unimplemented, f.def);
 }
 
 int KeywordSpec::field_count() const {

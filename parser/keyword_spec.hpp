@@ -26,7 +26,14 @@ struct FieldSpec {
   double def = 0;         ///< value of a blank numeric field
   Unit unit = Unit::None;
   std::string_view help = {};
+  /// Non-empty for a field run reads but does not implement: what the field does. A value other than
+  /// `def` is refused (from `check` as from `run`) rather than silently ignored.
+  std::string_view unimplemented = {};
 };
+
+/// The refusal of `value` in a field run does not implement ("field X = v: ... is not implemented"),
+/// empty when the field is implemented or the value is its default.
+std::string unimplemented_value(const FieldSpec& f, double value);
 
 struct Record;  // deck.hpp
 

@@ -1017,7 +1017,14 @@ class Reader {
           return;
         }
         if (!read_card(b, b.cards[pos], cs.fields, fmt, spec.category, static_cast<int>(c) + 1, vals)) ok = false;
-        for (int k = 0; k < nf; ++k) store(r, offset + k, vals[k]);
+        for (int k = 0; k < nf; ++k) {
+          store(r, offset + k, vals[k]);
+          const std::string refused = vals[k].given ? unimplemented_value(cs.fields[k], vals[k].num) : std::string();
+          // A warning, as for unsupported keywords: `check` reads the deck, `run` refuses it.
+          if (!refused.empty())
+            warning(b.file.index, b.cards[pos].no, fmt::format("{} card {} {} (run refuses it)", b.kw.name, c + 1,
+                                                               refused));
+        }
         r.cards_present |= (1ull << c);
         offset += nf;
         ++pos;

@@ -167,6 +167,12 @@ class Builder {
       for (const auto& b : bad) list += "\n  " + b;
       fail({}, "run cannot solve this deck; these keywords change the physics and are not supported:" + list);
     }
+    // Fields run does not implement, set after reading, e.g. from Lua (the reader refuses them in a deck file).
+    for (const Record& r : d_.records)
+      for (int i = 0; i < r.spec->field_count(); ++i)
+        if (r.given[i])
+          if (auto why = deck::unimplemented_value(r.spec->field(i), r.values[i]); !why.empty())
+            fail(r.loc, r.keyword + " " + why);
   }
 
   void nodes() {
@@ -205,6 +211,9 @@ class Builder {
     c.end_cycle = term->integer("ENDCYC");
     c.dt_min_factor = term->num("DTMIN");
     c.end_mass_percent = term->num("ENDMAS");
+    if (c.end_mass_percent < 0)
+      fail(term->loc,
+           "*CONTROL_TERMINATION field ENDMAS < 0 (a curve) is not supported by run; expected a percent >= 0");
     if (c.end_time <= 0 && c.end_cycle <= 0)
       fail(term->loc, "*CONTROL_TERMINATION field ENDTIM: expected an end time > 0 (or ENDCYC > 0)");
     if (const Record* ts = d_.first("*CONTROL_TIMESTEP")) {
@@ -221,6 +230,9 @@ class Builder {
       c.q1 = bv->num("Q1") == 0 ? 1.5 : bv->num("Q1");
       c.q2 = bv->num("Q2") == 0 ? 0.06 : bv->num("Q2");
       c.bulk_type = static_cast<int>(bv->num("TYPE"));
+      if (c.bulk_type != 1 && c.bulk_type != 0)
+        fail(bv->loc, fmt::format("*CONTROL_BULK_VISCOSITY field TYPE = {}: bulk viscosity in shells (-1, -2) or "
+                                  "Richards-Wilkins (2) is not implemented by run; expected 1 (solids)", c.bulk_type));
     }
     if (const Record* en = d_.first("*CONTROL_ENERGY")) c.hourglass_energy = en->integer("HGEN") == 2;
   }

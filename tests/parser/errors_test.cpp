@@ -148,6 +148,43 @@ TEST(Errors, UpToTwentyErrorsAreCollected) {
   EXPECT_EQ(diag.all().back().line, 22u);
 }
 
+// A field run reads but does not implement, set to a value other than its default: `check` warns
+// at the field's line (as for unsupported keywords) and `run` refuses the deck with exit status 2
+// (*CONTROL_TIMESTEP DT2MSF and IMSCL used to be read and silently ignored). Blank or default: nothing.
+TEST(Errors, FieldsRunDoesNotImplementAreRefused) {
+  auto first_warning = [](const std::string& text) {
+    Diagnostics diag;
+    vt::read_text(text, diag, "bad.k");
+    EXPECT_TRUE(diag.ok());
+    for (const auto& m : diag.all())
+      if (m.severity == Diagnostic::Severity::Warning) return m.format();
+    return std::string("(no warning)");
+  };
+  const std::string head = "*KEYWORD\n*CONTROL_TIMESTEP\n0.0,0.9\n";
+  EXPECT_EQ(first_warning(head + "0.5\n*END\n"),
+            "bad.k:4: warning: *CONTROL_TIMESTEP card 2 field DT2MSF = 0.5: DT2MS as a factor of the initial step is "
+            "not implemented by run; expected 0 (the default, or blank) (run refuses it)");
+  EXPECT_EQ(first_warning(head + "0.0,0,-3\n*END\n"),
+            "bad.k:4: warning: *CONTROL_TIMESTEP card 2 field IMSCL = -3: selective mass scaling is not implemented "
+            "by run; expected 0 (the default, or blank) (run refuses it)");
+  EXPECT_EQ(first_warning("*KEYWORD\n*CONTROL_TERMINATION\n1.0,0,0.0,0.0,1e8,1\n*END\n"),
+            "bad.k:3: warning: *CONTROL_TERMINATION card 1 field NOSOL = 1: initialization without a solution is not "
+            "implemented by run; expected 0 (the default, or blank) (run refuses it)");
+  EXPECT_EQ(first_warning(head + "0.0,0,0,,,0.0,0.0,0\n0.0,0,0.0,0\n*END\n"), "(no warning)");
+  EXPECT_EQ(first_warning(head + "\n\n*END\n"), "(no warning)");
+  vt::TempDir t("cli_notrun");
+  const std::string deck = t.file("ms.k", head + "0.5\n*END\n");
+  auto c = vt::run_cli("check " + deck);
+  EXPECT_EQ(c.status, 0) << c.err;
+  EXPECT_NE(c.err.find("ms.k:4: warning: *CONTROL_TIMESTEP card 2 field DT2MSF = 0.5"), std::string::npos) << c.err;
+  auto r = vt::run_cli("run " + deck + " --quiet --out " + (t.path / "o").string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("ms.k:3: error: *CONTROL_TIMESTEP field DT2MSF = 0.5: DT2MS as a factor of the initial step "
+                       "is not implemented by run"),
+            std::string::npos)
+      << r.err;
+}
+
 TEST(Errors, CliExitCodesAndStderr) {
   vt::TempDir t("cli_err");
   const std::string bad = t.file("bad.k", "*KEYWORD\n*MAT_ELASTIC\n         1       1.0     steel\n*END\n");

@@ -179,3 +179,34 @@ TEST(MassScaling, MessagesNameTheAddedMassByPart) {
             std::string::npos)
       << m.str();
 }
+
+// What run does not implement stops the build with the keyword's location, also when a value is
+// set after reading (as a Lua script does): DT2MSF, ENDMAS < 0 (a curve), shell bulk viscosity.
+TEST(MassScaling, UnimplementedOptionsAreRefused) {
+  auto refusal = [](const std::string& text, const char* field, double value) {
+    valsalva::deck::Diagnostics diag;
+    valsalva::deck::Deck d = valsalva::deck::read_deck_text(text, "ms.k", diag);
+    EXPECT_TRUE(diag.ok());
+    if (field)
+      for (auto& r : d.records)
+        if (r.keyword == "*CONTROL_TIMESTEP") r.set(field, value);
+    try {
+      valsalva::solver::build_model(d);
+    } catch (const valsalva::solver::ModelError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(built)");
+  };
+  const std::string ok = bar(4, 0, controls(1e-6, 0));
+  EXPECT_EQ(refusal(ok, nullptr, 0), "(built)");
+  EXPECT_EQ(refusal(ok, "DT2MSF", 0), "(built)");
+  EXPECT_EQ(refusal(ok, "DT2MSF", 0.5),
+            "ms.k:5: error: *CONTROL_TIMESTEP field DT2MSF = 0.5: DT2MS as a factor of the initial step is not "
+            "implemented by run; expected 0 (the default, or blank)");
+  EXPECT_NE(refusal(bar(4, 0, controls(1e-6, 0, 0, -3)), nullptr, 0)
+                .find("ms.k:3: error: *CONTROL_TERMINATION field ENDMAS < 0 (a curve) is not supported by run"),
+            std::string::npos);
+  EXPECT_NE(refusal(bar(4, 0, controls(1e-6, 0) + "*CONTROL_BULK_VISCOSITY\n1.5,0.06,-2\n"), nullptr, 0)
+                .find("ms.k:7: error: *CONTROL_BULK_VISCOSITY field TYPE = -2: bulk viscosity in shells"),
+            std::string::npos);
+}
