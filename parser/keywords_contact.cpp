@@ -5,6 +5,9 @@ namespace valsalva::deck {
 using namespace dsl;
 
 namespace {
+// NotRun: fields of the optional cards A-G run does not honour and that change the physics when
+// set. SOFT = 2-only fields (LCIDAB, MAXPAR, SBOPT, DEPTH, DPRFAC, EDGEK, FLANGL, SHAREC), IGAP
+// (implicit) and output-only fields (DTPCHK, CPARM8, 2DBINR) are read and ignored.
 std::vector<CardSpec> contact_cards() {
   return {
       card({I("SURFA", 0, Unit::Id, "tracked side (slave)"), I("SURFB", 0, Unit::Id, "reference side (master)"),
@@ -19,17 +22,23 @@ std::vector<CardSpec> contact_cards() {
       optional({I("SOFT", 0, Unit::None, "0 penalty, 1 soft constraint, 2 segment-based"), R("SOFSCL", 0.1),
                 I("LCIDAB", 0, Unit::Id), R("MAXPAR", 1.025), R("SBOPT", 2), I("DEPTH", 2), I("BSORT", 0),
                 I("FRCFRQ", 1)}),
-      optional({R("PENMAX", 0), I("THKOPT", 0), I("SHLTHK", 0), I("SNLOG", 0), I("ISYM", 0), I("I2D3D", 0),
-                R("SLDTHK", 0, Unit::Length), R("SLDSTF", 0)}),
+      optional({R("PENMAX", 0), I("THKOPT", 0), I("SHLTHK", 0), I("SNLOG", 0),
+                NotRun(I("ISYM", 0), "symmetry-plane treatment"), I("I2D3D", 0), R("SLDTHK", 0, Unit::Length),
+                NotRun(R("SLDSTF", 0), "solid stiffness override")}),
       optional({I("IGAP", 1), I("IGNORE", 0), R("DPRFAC", 0), R("DTSTIF", 0), R("EDGEK", 0), Unused(),
-                R("FLANGL", 0), I("CID_RCF", 0)}),
-      optional({I("Q2TRI", 0), R("DTPCHK", 0), R("SFNBR", 0), R("FNLSCL", 0), R("DNLSCL", 0), I("TCSO", 0),
-                I("TIEDID", 0), I("SHLEDG", 0)}),
-      optional({I("SHAREC", 0), I("CPARM8", 0), I("IPBACK", 0), I("SRNDE", 0), R("FRICSF", 1), I("ICOR", 0),
-                I("FTORQ", 0), I("REGION", 0)}),
-      optional({R("PSTIFF", 0), I("IGNROFF", 0), Unused(), R("FSTOL", 2), I("2DBINR", 0), I("SSFTYP", 0),
-                I("SWTPR", 0), R("TETFAC", 0)}),
-      optional({Unused(), R("SHLOFF", 0)})};
+                R("FLANGL", 0), NotRun(I("CID_RCF", 0), "rcforc in a local system")}),
+      optional({NotRun(I("Q2TRI", 0), "quadrilateral splitting"), R("DTPCHK", 0),
+                NotRun(R("SFNBR", 0), "neighbour-segment stiffness"), NotRun(R("FNLSCL", 0), "nonlinear penalty scale"),
+                NotRun(R("DNLSCL", 0), "nonlinear penalty depth"), NotRun(I("TCSO", 0), "shell-offset-only thickness"),
+                NotRun(I("TIEDID", 0), "tied-contact offsets"), NotRun(I("SHLEDG", 0), "square shell edges")}),
+      optional({I("SHAREC", 0), I("CPARM8", 0), NotRun(I("IPBACK", 0), "tied backup"),
+                NotRun(I("SRNDE", 0), "rounded solid edges"), R("FRICSF", 1),
+                NotRun(I("ICOR", 0), "coefficient of restitution"), NotRun(I("FTORQ", 0), "friction torque"),
+                NotRun(I("REGION", 0), "contact region")}),
+      optional({NotRun(R("PSTIFF", 0), "part-based stiffness"), NotRun(I("IGNROFF", 0), "ignoring offsets"), Unused(),
+                R("FSTOL", 2), I("2DBINR", 0), NotRun(I("SSFTYP", 0), "stiffness type"),
+                NotRun(I("SWTPR", 0), "tied pressure"), NotRun(R("TETFAC", 0), "tetrahedron stiffness factor")}),
+      optional({Unused(), NotRun(R("SHLOFF", 0), "shell offsets")})};
 }
 }  // namespace
 

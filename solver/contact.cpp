@@ -42,37 +42,12 @@ Globals globals(const deck::Deck& d, std::vector<std::string>* warnings) {
   return g;
 }
 
-/// A contact field that must keep its default: refuse it otherwise, saying what it is.
-struct Fixed {
-  const char* field;
-  double def;
-  const char* what;
-};
-
-// Fields of the optional cards A-G this implementation does not honour and that change the
-// physics when set. SOFT = 2-only fields (LCIDAB, MAXPAR, SBOPT, DEPTH, DPRFAC, EDGEK, FLANGL,
-// SHAREC), IGAP (implicit) and output-only fields (DTPCHK, CPARM8, 2DBINR) are ignored.
-constexpr Fixed kFixed[] = {
-    {"ISYM", 0, "symmetry-plane treatment"},     {"SLDSTF", 0, "solid stiffness override"},
-    {"CID_RCF", 0, "rcforc in a local system"}, {"Q2TRI", 0, "quadrilateral splitting"},
-    {"SFNBR", 0, "neighbour-segment stiffness"}, {"FNLSCL", 0, "nonlinear penalty scale"},
-    {"DNLSCL", 0, "nonlinear penalty depth"},   {"TCSO", 0, "shell-offset-only thickness"},
-    {"TIEDID", 0, "tied-contact offsets"},      {"SHLEDG", 0, "square shell edges"},
-    {"IPBACK", 0, "tied backup"},               {"SRNDE", 0, "rounded solid edges"},
-    {"ICOR", 0, "coefficient of restitution"},  {"FTORQ", 0, "friction torque"},
-    {"REGION", 0, "contact region"},            {"PSTIFF", 0, "part-based stiffness"},
-    {"IGNROFF", 0, "ignoring offsets"},         {"SSFTYP", 0, "stiffness type"},
-    {"SWTPR", 0, "tied pressure"},              {"TETFAC", 0, "tetrahedron stiffness factor"},
-    {"SHLOFF", 0, "shell offsets"},
-};
-
 class Reader {
  public:
   Reader(const deck::Deck& d, const Record& r) : r_(r), where_(d.location(r.loc)) {}
   [[noreturn]] void fail(const std::string& msg) const { throw ModelError(where_, r_.keyword + " " + msg); }
   double num(const char* f) const { return r_.num(f); }
   int integer(const char* f) const { return static_cast<int>(r_.integer(f)); }
-  bool given(const char* f) const { return r_.is_given(f); }
   const std::string& where() const { return where_; }
 
  private:
@@ -163,10 +138,6 @@ void build_contacts(const deck::Deck& deck, Model& model, std::vector<std::strin
     }
     // Cards E: the frictional stiffness scale.
     o.fricsf = in.num("FRICSF") > 0 ? in.num("FRICSF") : 1.0;
-    for (const Fixed& f : kFixed)
-      if (in.given(f.field) && in.num(f.field) != f.def)
-        in.fail(fmt::format("field {} = {}: {} is not implemented; expected {}", f.field, in.num(f.field), f.what,
-                            f.def));
     o.penopt = g.penopt;
 
     // Surfaces. Automatic contacts act on both faces of shells and always offset by the thickness;
