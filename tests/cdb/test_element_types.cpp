@@ -10,6 +10,7 @@
 #include "parser/cdb/geometry.hpp"
 #include "parser/cdb/reader.hpp"
 #include "parser/cdb/translate.hpp"
+#include "test_data.hpp"
 
 namespace {
 
@@ -151,7 +152,8 @@ TEST(CdbElementTypes, ThermalAndOtherPhysicsTranslateByShape) {
 TEST(CdbElementTypes, CorpusSolid70MeshIsTranslated) {
   // pymapdl's erno example: 27 SOLID70 bricks and 9 SURF152 surface-effect elements; it gave 0
   // solids while the thermal brick was skipped.
-  CdbModel m = read_cdb(VALSALVA_SHARED_DIR "/corpus/ansys/pymapdl_erno_solid70_surf152.cdb");
+  VALSALVA_DATA_FILE(path, "corpus/ansys/pymapdl_erno_solid70_surf152.cdb");
+  CdbModel m = read_cdb(path);
   Translation t = translate(m, {});
   EXPECT_EQ(t.deck.solids.size(), 27u);
   EXPECT_EQ(t.report.skipped, (std::map<std::string, std::size_t>{{"SURF152", 9}}));
