@@ -5,7 +5,7 @@
 set -euo pipefail
 cd "$(dirname "$0")"
 RUN=1
-MPI=""
+MPI="-DVALSALVA_MPI=OFF"  # explicit, so a build folder once configured with --mpi does not keep it
 for a in "$@"; do
   case "$a" in
     --no-run) RUN=0 ;;
@@ -15,7 +15,7 @@ for a in "$@"; do
 done
 PACKAGES=(build-essential cmake pkg-config libeigen3-dev liblua5.4-dev libfmt-dev libcli11-dev libgtest-dev
           libomp-dev python3 python3-numpy python3-vtk9)
-[ -z "$MPI" ] || PACKAGES+=(libopenmpi-dev openmpi-bin)
+[ "$MPI" = -DVALSALVA_MPI=OFF ] || PACKAGES+=(libopenmpi-dev openmpi-bin)
 missing=()
 for p in "${PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -100,7 +100,14 @@ int check_model(const Deck& d, int& errors, int& warnings) {
   int status = 0;
   const auto model = solver::try_build_model(d, notes, error, &kind);
   if (!model && kind != Kind::Input) {
-    notes.push_back("valsalva run would refuse this deck: " + error);
+    // What run does not implement is a warning here, at the same location run's error names.
+    const std::string tag = ": error: ";
+    if (const auto at = error.find(tag); at != std::string::npos)
+      std::fprintf(stderr, "%s: warning: valsalva run would refuse this deck: %s\n", error.substr(0, at).c_str(),
+                   error.substr(at + tag.size()).c_str());
+    else
+      std::fprintf(stderr, "warning: valsalva run would refuse this deck: %s\n", error.c_str());
+    ++warnings;
   } else if (!model) {
     std::fprintf(stderr, "%s\n", error.c_str());
     status = 2;

@@ -190,6 +190,19 @@ void cluster_enter_case() {
   if (s.saved_err >= 0) ::dup2(s.saved_err, STDERR_FILENO);
 }
 
+void cluster_abort_on_error(const std::string& err, int status) {
+#ifdef VALSALVA_MPI
+  ClusterState& s = state();
+  if (!s.started || s.info.size < 2 || s.in_case) return;
+  if (s.saved_err >= 0) ::dup2(s.saved_err, STDERR_FILENO);
+  std::fflush(stdout);
+  if (s.info.rank > 0) std::fprintf(stderr, "rank %d: ", s.info.rank);
+  std::fprintf(stderr, "%s\n", err.c_str());
+  std::fflush(stderr);
+  MPI_Abort(MPI_COMM_WORLD, status);
+#endif
+}
+
 void cluster_barrier() {
 #ifdef VALSALVA_MPI
   if (cluster_spreads()) check_mpi(MPI_Barrier(MPI_COMM_WORLD), "MPI_Barrier");

@@ -17,7 +17,7 @@ namespace fs = std::filesystem;
 fs::path self_exe() {
   std::error_code ec;
   fs::path p = fs::read_symlink("/proc/self/exe", ec);
-  return ec ? fs::path("valsalva") : p;
+  return ec ? fs::path() : p;
 }
 
 namespace {
@@ -38,14 +38,16 @@ bool inside(const fs::path& file, const fs::path& dir) {
 
 fs::path data_dir(const fs::path& exe) {
   if (const char* env = std::getenv("VALSALVA_DATA_DIR"); env && *env) return fs::path(env);
+  if (exe.empty()) return {};  // where the program lies is unknown: no guess from the current folder
   std::error_code ec;
   const fs::path abs_exe = fs::weakly_canonical(fs::absolute(exe, ec), ec);
-  const fs::path installed = (abs_exe.parent_path() / VALSALVA_INSTALL_DATA_REL).lexically_normal();
-  if (is_data_dir(installed)) return installed;
+  // A binary in the build tree it was built in reads the source tree, even if an install sits nearby.
 #if defined(VALSALVA_BUILD_TREE) && defined(VALSALVA_SOURCE_TREE)
   if (inside(abs_exe, fs::weakly_canonical(VALSALVA_BUILD_TREE, ec)) && is_data_dir(VALSALVA_SOURCE_TREE))
     return fs::path(VALSALVA_SOURCE_TREE);
 #endif
+  const fs::path installed = (abs_exe.parent_path() / VALSALVA_INSTALL_DATA_REL).lexically_normal();
+  if (is_data_dir(installed)) return installed;
   return {};
 }
 

@@ -8,7 +8,7 @@
 
 namespace valsalva::app {
 
-/// The running executable (/proc/self/exe); "valsalva" when it cannot be read.
+/// The running executable (/proc/self/exe); empty when it cannot be read.
 std::filesystem::path self_exe();
 
 /// The folder holding the bundled decks/ and scripts/: $VALSALVA_DATA_DIR when set, else

@@ -264,7 +264,10 @@ std::string exit_text(int st) {
 namespace {
 const char* const kHostKey = "valsalva.host";
 
-std::string self_exe() { return app::self_exe().string(); }
+std::string self_exe() {
+  const auto p = app::self_exe();
+  return p.empty() ? std::string("valsalva") : p.string();  // unknown: the one on PATH
+}
 }  // namespace
 
 const HostOptions& host(lua_State* L) {
@@ -474,6 +477,7 @@ int run_script(const std::string& path, const std::vector<std::string>& args, Ho
   std::string err;
   int status = 0;
   if (!state.run_file(path, args, &err, &status)) {
+    cluster_abort_on_error(err, 2);
     std::fflush(stdout);
     std::fprintf(stderr, "%s\n", err.c_str());
     return 2;

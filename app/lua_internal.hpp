@@ -139,6 +139,10 @@ void cluster_enter_case();
 void cluster_barrier();
 /// Every rank gets every rank's answers (have[i]: answers[i] holds case i's answer).
 void cluster_share_answers(std::vector<std::string>& answers, std::vector<bool>& have);
+/// A script that stops with an error under several ranks ends every rank (MPI_Abort with `status`):
+/// the others may be waiting in a collective that this rank will never reach. Prints `err` first
+/// (a follower's own stderr is restored for it). Returns only without MPI or with one rank.
+void cluster_abort_on_error(const std::string& err, int status);
 void open_cluster(lua_State* L);
 
 }  // namespace valsalva::lua

@@ -328,6 +328,8 @@ int l_map(lua_State* L) {
   }
   progress.end();
   cluster_share_answers(answers, have);
+  // Every rank now holds every answer: decide from all of them, so all ranks throw (or go on) together.
+  for (std::size_t i = 0; i < n; ++i) failed = failed || (have[i] && answers[i].front() == 'E');
 
   // Results in case order; with keep_going a second table holds the errors by case index.
   if (failed && !keep_going) {

@@ -15,7 +15,8 @@ namespace {
 void default_to_passive_waiting(char** argv) {
   if (std::getenv("OMP_WAIT_POLICY") || std::getenv("GOMP_SPINCOUNT")) return;
   if (::setenv("OMP_WAIT_POLICY", "PASSIVE", 0) != 0) return;
-  ::execv("/proc/self/exe", argv);  // returns only on failure: then run with the default policy
+  ::execv("/proc/self/exe", argv);  // returns only on failure: then run with the default policy,
+  ::unsetenv("OMP_WAIT_POLICY");      // and say so to what this process starts and reads back
 }
 
 }  // namespace

@@ -221,8 +221,8 @@ class Builder {
     c.dt_min_factor = term->num("DTMIN");
     c.end_mass_percent = term->num("ENDMAS");
     if (c.end_mass_percent < 0)
-      fail(term->loc,
-           "*CONTROL_TERMINATION field ENDMAS < 0 (a curve) is not supported by run; expected a percent >= 0");
+      unsupported(term->loc_of("ENDMAS"),
+                  "*CONTROL_TERMINATION field ENDMAS < 0 (a curve) is not supported by run; expected a percent >= 0");
     if (c.end_time <= 0 && c.end_cycle <= 0)
       fail(term->loc, "*CONTROL_TERMINATION field ENDTIM: expected an end time > 0 (or ENDCYC > 0)");
     if (const Record* ts = d_.first("*CONTROL_TIMESTEP")) {
@@ -240,8 +240,9 @@ class Builder {
       c.q2 = bv->num("Q2") == 0 ? 0.06 : bv->num("Q2");
       c.bulk_type = static_cast<int>(bv->num("TYPE"));
       if (c.bulk_type != 1 && c.bulk_type != 0)
-        fail(bv->loc, fmt::format("*CONTROL_BULK_VISCOSITY field TYPE = {}: bulk viscosity in shells (-1, -2) or "
-                                  "Richards-Wilkins (2) is not implemented by run; expected 1 (solids)", c.bulk_type));
+        unsupported(bv->loc_of("TYPE"),
+                    fmt::format("*CONTROL_BULK_VISCOSITY field TYPE = {}: bulk viscosity in shells (-1, -2) or "
+                                "Richards-Wilkins (2) is not implemented by run; expected 1 (solids)", c.bulk_type));
     }
     if (const Record* en = d_.first("*CONTROL_ENERGY")) c.hourglass_energy = en->integer("HGEN") == 2;
   }

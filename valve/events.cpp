@@ -113,7 +113,7 @@ OpeningTimes opening_times(std::span<const double> t, std::span<const double> go
   // Its time: the first sample on the maximum's plateau (rounding makes a flat top's samples
   // differ in their last bits, and the largest of them is an arbitrary one).
   std::size_t ifirst = 0;
-  while (g[ifirst] < r.goa_max * (1 - 1e-9)) ++ifirst;
+  while (ifirst + 1 < n && g[ifirst] < r.goa_max * (1 - 1e-9)) ++ifirst;  // bounded: all-negative or NaN input
   r.t_max = t[ifirst];
   if (!(r.goa_max > 0) || !(r.goa_max > min_open)) return r;  // never opened: no times
   r.t_regurgitant = t[static_cast<std::size_t>(std::min_element(g.begin() + ipk, g.end()) - g.begin())];

@@ -20,7 +20,9 @@ study = os.path.join(os.path.dirname(os.path.abspath(__file__)), "map_study.lua"
 shutil.rmtree(work, ignore_errors=True)
 os.makedirs(work)
 env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
-           OMPI_MCA_rmaps_base_oversubscribe="1")
+           OMPI_MCA_rmaps_base_oversubscribe="1",
+           # Containers with the default seccomp profile refuse the single-copy path of same-host messages.
+           OMPI_MCA_btl_vader_single_copy_mechanism="none")
 failures = []
 
 
