@@ -71,6 +71,7 @@ void open_run(lua_State* L);   // valsalva.run, results, _set_runner (app/lua_ru
 void open_map(lua_State* L);   // valsalva.map (app/lua_map.cpp)
 void open_data(lua_State* L);  // valsalva.csv, valsalva.json (app/lua_data.cpp)
 void open_plot(lua_State* L);  // valsalva.plot (app/lua_plot.cpp)
+void open_valve(lua_State* L); // valsalva.valve.cases() (app/lua_valve.cpp)
 void open_sys(lua_State* L);   // valsalva.binary, execute, mkdir, exists, getpid, cores (app/lua_api.cpp)
 
 /// Pushes a new deck object owning `deck` (app/lua_deck.cpp).

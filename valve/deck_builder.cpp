@@ -4,7 +4,6 @@
 #include "valve/deck_builder.hpp"
 
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -15,7 +14,6 @@ namespace valsalva::valve {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 deck::Record record(std::string_view keyword, std::string_view title = {}) {
   deck::Record r = deck::new_record(keyword);
@@ -86,43 +84,6 @@ deck::Curve curve(int id, std::string_view title, std::vector<double> a, std::ve
 }
 
 }  // namespace
-
-const std::vector<ValveCase>& valve_cases() {
-  // dt2ms (the last field): the mass scaling measured on each hexahedral deck (docs/valve.md, "Mass
-  // scaling"). The stenotic leaflets open slowly under the pressures, so mass changes little there
-  // (6e-6: GOA within 0.03 %, RVOT within 2.3 %); the thin healthy leaflet snaps open in 9 ms and
-  // keeps 1e-6 (GOA -1.1 %, RVOT +1.3 %; 2e-6 slows its opening by 11 %).
-  static const std::vector<ValveCase> cases = [] {
-    std::vector<ValveCase> v;
-    auto add = [&](ValveCase c) { v.push_back(std::move(c)); };
-    add({"invitro_pericardial", "in vitro, healthy pericardial bioprosthesis", 0.048, 0.5, 1.0e-9,
-         "thesis §4.4.1 (healthy)", 6.03, 0.167, 0.44, 0.0, 325, 50, 60,
-         "§4.4.1, Tables 4.2-4.3 (GOA 6.03 cm² measured; closure complete)", 1e-6});
-    add({"invitro_moderate", "in vitro, silicone valve with moderate stenosis", 0.945, 1.5, 1.25e-9,
-         "our choice, the thesis gives none (between 0.5 healthy and 2.5 severe)", 1.4, 0.26, kNaN, 0.091, 340, 100,
-         117, "§4.4.2, Table 4.4 (regurgitant orifice 9.1 mm²)", 6e-6});
-    add({"invitro_severe", "in vitro, silicone valve with severe stenosis", 3.25, 2.5, 1.25e-9,
-         "thesis §4.4.3", 0.936, 0.26, 0.50, 0.23, 355, 125, 135, "§4.4.3, Table 4.5", 6e-6});
-    add({"invivo_patient1", "in vivo, severe aortic stenosis, patient 1", 1.35, 2.0, 1.25e-9,
-         "thesis §4.5.1 (2 mm for every patient)", 0.74, 0.23, 0.55, 0.19, 430, 100, 120,
-         "§4.5.1, Tables 4.6-4.7 (GOA from ELCo, Cc = 0.67; regurgitant 19 mm²)", 6e-6});
-    add({"invivo_patient2", "in vivo, severe aortic stenosis, patient 2", 1.0, 2.0, 1.25e-9,
-         "thesis §4.5.1 (2 mm for every patient)", 1.07, 0.25, 0.50, 0.16, 340, 90, 90, "§4.5.2, Tables 4.6, 4.8", 6e-6});
-    add({"invivo_patient3", "in vivo, severe aortic stenosis, patient 3", 7.38, 2.0, 1.25e-9,
-         "thesis §4.5.1 (2 mm for every patient)", 0.61, 0.22, 0.45, 0.33, 330, 130, 130, "§4.5.3, Tables 4.6, 4.9", 6e-6});
-    return v;
-  }();
-  return cases;
-}
-
-const ValveCase& valve_case(std::string_view name) {
-  std::string names;
-  for (const auto& c : valve_cases()) {
-    if (c.name == name) return c;
-    names += (names.empty() ? "" : ", ") + c.name;
-  }
-  throw std::out_of_range(fmt::format("unknown valve case '{}'; expected one of {}", name, names));
-}
 
 DeckOptions case_options(const ValveCase& c, bool shells) {
   DeckOptions o;

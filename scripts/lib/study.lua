@@ -6,15 +6,11 @@ local c1 = require("c1")
 
 local M = {}
 
---- The thesis's six cases (§4.4, §4.5, Fig. 4.39): measured GOA (cm²) and the C1 it reports (MPa).
-M.thesis_cases = {
-  {name = "invitro_pericardial", label = "in vitro pericardial", goa = 6.03, c1 = 0.048},
-  {name = "invitro_moderate", label = "in vitro moderate AS", goa = 1.4, c1 = 0.945},
-  {name = "invitro_severe", label = "in vitro severe AS", goa = 0.94, c1 = 3.25},
-  {name = "invivo_patient1", label = "patient 1", goa = 0.74, c1 = 1.35},
-  {name = "invivo_patient2", label = "patient 2", goa = 1.07, c1 = 1.0},
-  {name = "invivo_patient3", label = "patient 3", goa = 0.61, c1 = 7.38},
-}
+--- The thesis's six cases (§4.4, §4.5, Fig. 4.39), from their one declaration (valve/cases.hpp) via
+--- valsalva.valve.cases(): every field of a case, plus goa (the measured GOA the C1 search targets,
+--- cm²: goa_max_cm2) and c1 (the C1 the thesis reports, MPa).
+M.thesis_cases = valsalva.valve.cases()
+for _, c in ipairs(M.thesis_cases) do c.goa = c.goa_max_cm2 end
 
 function M.thesis_case(name)
   for _, c in ipairs(M.thesis_cases) do if c.name == name then return c end end

@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 
 #include "tests/lua/lua_test_util.hpp"
+#include "valve/cases.hpp"
 
 namespace {
 
@@ -24,6 +25,37 @@ void load_json(State& s, const std::string& path) { ASSERT_EQ(lt::run(s, "j = va
 double expr(State& s, const std::string& e) {
   EXPECT_EQ(lt::run(s, "v = " + e), "") << e;
   return lt::global_number(s, "v");
+}
+
+// The studies read the thesis cases from their one C++ declaration: every field by name, nil where the
+// thesis gives none, and study.lua's target GOA is the declared one (0.936 cm² for the severe valve,
+// which its own copy once gave as 0.94). Exact equality: the numbers are copied, not computed.
+TEST(Studies, ThesisCasesComeFromTheirOneDeclaration) {
+  State s{lt::host_options()};
+  ASSERT_EQ(lt::run(s, "cases = valsalva.valve.cases(); study = require('study')"), "");
+  const auto& cases = valsalva::valve::valve_cases();
+  EXPECT_EQ(expr(s, "#cases"), static_cast<double>(cases.size()));
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const auto& c = cases[i];
+    const std::string l = "cases[" + std::to_string(i + 1) + "]";
+    ASSERT_EQ(lt::run(s, "n, t, lb, fs = " + l + ".name, " + l + ".title, " + l + ".label, " + l + ".figures_source"), "");
+    EXPECT_EQ(lt::global_string(s, "n"), c.name);
+    EXPECT_EQ(lt::global_string(s, "t"), c.title);
+    EXPECT_EQ(lt::global_string(s, "lb"), c.label);
+    EXPECT_EQ(lt::global_string(s, "fs"), c.figures_source);
+    EXPECT_EQ(expr(s, l + ".c1"), c.c1) << c.name;
+    EXPECT_EQ(expr(s, l + ".thickness"), c.thickness) << c.name;
+    EXPECT_EQ(expr(s, l + ".density"), c.density) << c.name;
+    EXPECT_EQ(expr(s, l + ".goa_max_cm2"), c.goa_max_cm2) << c.name;
+    EXPECT_EQ(expr(s, l + ".rvot_ms"), c.rvot_ms) << c.name;
+    EXPECT_EQ(expr(s, l + ".dt2ms"), c.dt2ms) << c.name;
+    EXPECT_EQ(expr(s, "study.thesis_case('" + c.name + "').goa"), c.goa_max_cm2) << c.name;
+    EXPECT_EQ(expr(s, "study.thesis_case('" + c.name + "').c1"), c.c1) << c.name;
+  }
+  EXPECT_EQ(expr(s, "study.thesis_case('invitro_severe').goa"), 0.936);
+  EXPECT_EQ(lt::run(s, "assert(study.thesis_case('invitro_moderate').t_closure_s == nil)"), "");
+  // A script's edit of its copy does not reach the next call's.
+  EXPECT_EQ(lt::run(s, "cases[1].c1 = 99; assert(valsalva.valve.cases()[1].c1 == 0.048)"), "");
 }
 
 TEST(Studies, C1SearchFindsTheSyntheticValvesC1) {
