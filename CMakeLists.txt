@@ -43,6 +43,7 @@ pkg_check_modules(LUA REQUIRED IMPORTED_TARGET lua5.4)
 # Version string baked into the binary.
 configure_file(app/version.hpp.in ${CMAKE_BINARY_DIR}/generated/version.hpp @ONLY)
 
+add_subdirectory(core)
 add_subdirectory(parser)
 add_subdirectory(materials)
 add_subdirectory(solver)

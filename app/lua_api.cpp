@@ -19,6 +19,7 @@
 
 #include "app/data_dir.hpp"
 #include "app/lua_internal.hpp"
+#include "core/file.hpp"
 #include "version.hpp"
 
 namespace valsalva::lua {
@@ -135,18 +136,6 @@ void push_number(lua_State* L, double v) {
     lua_pushnumber(L, v);
 }
 
-std::string upper(std::string_view s) {
-  std::string r(s);
-  for (char& c : r) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return r;
-}
-
-std::string lower(std::string_view s) {
-  std::string r(s);
-  for (char& c : r) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return r;
-}
-
 std::string join(const std::vector<std::string>& v, std::string_view sep) {
   std::string r;
   for (std::size_t i = 0; i < v.size(); ++i) {
@@ -169,17 +158,10 @@ void write_file(const std::string& path, std::string_view text) {
   const fs::path p(path);
   std::error_code ec;
   if (p.has_parent_path()) fs::create_directories(p.parent_path(), ec);
-  const std::string tmp = path + fmt::format(".tmp{}", ::getpid());
-  {
-    std::ofstream f(tmp, std::ios::binary);
-    if (!f) throw Error(fmt::format("{}: cannot write", path));
-    f.write(text.data(), static_cast<std::streamsize>(text.size()));
-    if (!f) throw Error(fmt::format("{}: write failed", path));
-  }
-  fs::rename(tmp, p, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw Error(fmt::format("{}: cannot write", path));
+  try {
+    core::write_file_atomic(path, text);
+  } catch (const std::runtime_error& e) {
+    throw Error(e.what());
   }
 }
 

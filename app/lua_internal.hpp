@@ -12,6 +12,7 @@
 #include <lua.hpp>
 
 #include "app/lua_api.hpp"
+#include "core/text.hpp"
 
 namespace valsalva::lua {
 
@@ -51,8 +52,8 @@ void check_keys(lua_State* L, int t, const char* function, const std::vector<std
 
 /// Numbers as Lua would like them: an integral double within range becomes an integer.
 void push_number(lua_State* L, double v);
-std::string upper(std::string_view s);
-std::string lower(std::string_view s);
+using core::lower;
+using core::upper;
 std::string join(const std::vector<std::string>& v, std::string_view sep);
 /// Reads a whole file; throws Error "path: cannot read" if it cannot.
 std::string read_file(const std::string& path);

@@ -11,6 +11,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/text.hpp"
+
 namespace valsalva::diagnosis {
 namespace {
 
@@ -31,11 +33,7 @@ std::vector<std::string_view> split(std::string_view row) {
   }
 }
 
-std::string lower(std::string_view s) {
-  std::string r(s);
-  for (char& c : r) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return r;
-}
+using core::lower;
 
 std::string join(const std::vector<std::string>& names) {
   std::string s;

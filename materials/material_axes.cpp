@@ -2,13 +2,13 @@
 #include "materials/material_axes.hpp"
 
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
 namespace valsalva::mat {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 // Below this length (relative to the inputs) a direction is taken as undefined.
 constexpr double kTiny = 1e-12;
 
@@ -161,7 +161,7 @@ void solid_axes(const MaterialAxes& ax, const double (*x)[3], int nn, const doub
   double a[3], b[3], c[3];
   base_frame(ax, x, nn, centroid, normal, ov, a, b, c);
   if (ax.macf < 0) swap_axes(-ax.macf, a, b, c);
-  if (ax.aopt == 3 && !(ov.a && ov.d)) rotate_about_c(a, b, ax.beta * kPi / 180.0);
+  if (ax.aopt == 3 && !(ov.a && ov.d)) rotate_about_c(a, b, ax.beta * std::numbers::pi / 180.0);
   if (ax.macf > 1) swap_axes(ax.macf, a, b, c);
   for (int r = 0; r < 3; ++r) {
     Q[3 * r + 0] = a[r];
@@ -188,7 +188,7 @@ void shell_axes(const MaterialAxes& ax, const double (*x)[3], int nn, const doub
   const double u = dot(dir, e1), w = dot(dir, e2), l = std::hypot(u, w);
   if (!(l > kTiny * norm(dir))) fail("the fibre direction is normal to the shell");
   const double beta_deg = ov.beta ? *ov.beta : (ax.aopt == 3 ? ax.beta : 0.0);
-  const double th = std::atan2(w, u) + beta_deg * kPi / 180.0;
+  const double th = std::atan2(w, u) + beta_deg * std::numbers::pi / 180.0;
   cs[0] = std::cos(th);
   cs[1] = std::sin(th);
 }

@@ -2,6 +2,7 @@
 // solid law gives sigma_zz = 0, then a condensed tangent (finite differences) for the in-plane
 // wave speed.
 #include <cmath>
+#include <numbers>
 
 #include "materials/material.hpp"
 
@@ -19,7 +20,6 @@ constexpr double kStep = 1e-6;
 // In-plane directions sampled for the largest acoustic eigenvalue, starting at the fibre; the
 // best one is refined by parabolic interpolation.
 constexpr int kDirections = 12;
-constexpr double kPi = 3.14159265358979323846;
 // cos, sin of j pi / 12.
 constexpr double kCos[kDirections] = {1.0,
                                       0.96592582628906831,
@@ -202,7 +202,7 @@ void Material::shell_stress(ShellBatch& b) const {
     double best = f0;
     if (curv < 0) {
       // Offset x = shift * step, |x| <= step / 2 = pi/24: cos, sin by Taylor series to ~1e-10.
-      const double x = 0.5 * (fm - fp) / curv * (kPi / kDirections), x2 = x * x;
+      const double x = 0.5 * (fm - fp) / curv * (std::numbers::pi / kDirections), x2 = x * x;
       const double cx = 1 - x2 / 2 * (1 - x2 / 12 * (1 - x2 / 30));
       const double sx = x * (1 - x2 / 6 * (1 - x2 / 20 * (1 - x2 / 42)));
       const double cj = c0 * kCos[jb] - s0n * kSin[jb], sj = s0n * kCos[jb] + c0 * kSin[jb];

@@ -5,7 +5,7 @@ if(NOT PARSER_SOURCES)
 endif()
 add_library(valsalva_parser STATIC ${PARSER_SOURCES})
 target_include_directories(valsalva_parser PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(valsalva_parser PUBLIC fmt::fmt)
+target_link_libraries(valsalva_parser PUBLIC valsalva_core fmt::fmt)
 
 # ANSYS archive (CDB) reader and its translation into a Deck.
 file(GLOB CDB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cdb/*.cpp)

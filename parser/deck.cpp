@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "core/text.hpp"
 #include "parser/expression.hpp"
 #include "parser/keyword_dsl.hpp"
 
@@ -229,8 +230,7 @@ std::string Deck::location(SourceLoc loc) const {
 }
 
 bool Deck::set_parameter(std::string_view name, double value) {
-  std::string n(name);
-  for (char& c : n) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  const std::string n = core::upper(name);
   Parameter* target = nullptr;
   for (auto& p : parameters)
     if (p.name == n) target = &p;

@@ -18,6 +18,7 @@
 
 #include <fmt/format.h>
 
+#include "core/text.hpp"
 #include "parser/expression.hpp"
 #include "parser/fields.hpp"
 #include "parser/keyword_dsl.hpp"
@@ -75,11 +76,7 @@ struct SourceFile {
   }
 };
 
-std::string upper(std::string_view s) {
-  std::string u(s);
-  for (char& c : u) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return u;
-}
+using core::upper;
 
 /// Keyword line: "*NAME[+|-|%] [args]".
 struct KeywordLine {

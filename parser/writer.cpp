@@ -4,12 +4,11 @@
 
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include <fmt/format.h>
 
+#include "core/file.hpp"
 #include "parser/fields.hpp"
 
 namespace valsalva::deck {
@@ -448,21 +447,8 @@ std::string deck_to_text(const Deck& deck, const WriteOptions& opt) {
 }
 
 void write_deck_file(const Deck& deck, const std::string& path, const WriteOptions& opt) {
-  // Write next to the target and rename, so that a failed write leaves no partial deck.
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary);
-    if (!f) throw std::runtime_error(fmt::format("{}: cannot write the deck", path));
-    write_deck(deck, f, opt);
-    f.flush();
-    if (!f) throw std::runtime_error(fmt::format("{}: write failed", path));
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw std::runtime_error(fmt::format("{}: cannot write the deck: {}", path, ec.message()));
-  }
+  // Through a temporary and a rename, so that a failed write leaves no partial deck.
+  core::write_file_atomic(path, deck_to_text(deck, opt));
 }
 
 Record new_record(std::string_view keyword) {

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <numeric>
 #include <set>
 
@@ -55,7 +56,7 @@ void gauss(int n, std::vector<double>& z, std::vector<double>& w) {
   z.assign(n, 0);
   w.assign(n, 0);
   for (int i = 0; i < n; ++i) {
-    double x = std::cos(M_PI * (i + 0.75) / (n + 0.5));
+    double x = std::cos(std::numbers::pi * (i + 0.75) / (n + 0.5));
     for (int it = 0; it < 100; ++it) {
       double p0 = 1, p1 = x;
       for (int k = 2; k <= n; ++k) {

@@ -7,6 +7,7 @@ include(GoogleTest)
 set(VALSALVA_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared reference material")
 
 # Areas that only need one library link just that (so they build while other layers change).
+set(TEST_LIBS_core valsalva_core)
 set(TEST_LIBS_output valsalva_output)
 set(TEST_LIBS_materials valsalva_materials)
 set(TEST_LIBS_circulation valsalva_circulation)

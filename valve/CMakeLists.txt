@@ -6,7 +6,7 @@ if(NOT VALVE_SOURCES)
 endif()
 add_library(valsalva_valve STATIC ${VALVE_SOURCES})
 target_include_directories(valsalva_valve PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(valsalva_valve PUBLIC valsalva_solver valsalva_circulation fmt::fmt)
+target_link_libraries(valsalva_valve PUBLIC valsalva_core valsalva_solver valsalva_circulation fmt::fmt)
 # No fused multiply-add contraction in the generator: the mesh (and the committed decks, which a
 # test compares byte for byte) must not depend on the build's instruction set.
 target_compile_options(valsalva_valve PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)

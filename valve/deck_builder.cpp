@@ -4,6 +4,7 @@
 #include "valve/deck_builder.hpp"
 
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -12,8 +13,6 @@
 
 namespace valsalva::valve {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 deck::Record record(std::string_view keyword, std::string_view title = {}) {
   deck::Record r = deck::new_record(keyword);
@@ -234,7 +233,7 @@ deck::Deck build_valve_deck(const DeckOptions& opt, const ValveMesh& mesh) {
     m.set("LCID", kLcidStretch);
     d.records.push_back(std::move(m));
   }
-  const double alpha = dims.sector_half_angle * kPi / 180;
+  const double alpha = dims.sector_half_angle * std::numbers::pi / 180;
   auto wall = [&](int nsid, double sign) {
     deck::Record r = record("*RIGIDWALL_PLANAR");
     r.set("NSID", nsid);
@@ -292,7 +291,7 @@ deck::Deck build_valve_deck(const DeckOptions& opt, const ValveMesh& mesh) {
     for (int k = 0; k <= 10; ++k) {
       const double t = opt.stretch_ramp * k / 10;
       a.push_back(t);
-      o.push_back(D * 0.5 * (1 - std::cos(kPi * k / 10)));
+      o.push_back(D * 0.5 * (1 - std::cos(std::numbers::pi * k / 10)));
     }
     a.push_back(std::max(1.0, 2 * opt.end_time));
     o.push_back(D);

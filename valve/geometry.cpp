@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -14,7 +15,6 @@
 namespace valsalva::valve {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 // Blend lengths of the thickness directions (Surfaces::thickness_dir): the free-edge rule takes
 // over from v = kVF and within kWO t of the coaptation point; the attachment band within kWA t of
 // the attachment; the band's vertical within kKC t of a commissure. Chosen so that every corner
@@ -73,7 +73,7 @@ struct Surfaces {
   double alpha, Rc, zO;
 
   Surfaces(const RootDimensions& dims, const LeafletShape& shape)
-      : d(dims), sh(shape), alpha(dims.sector_half_angle * kPi / 180), Rc(dims.commissure_radius()),
+      : d(dims), sh(shape), alpha(dims.sector_half_angle * std::numbers::pi / 180), Rc(dims.commissure_radius()),
         zO(dims.coaptation_height()) {}
 
   V3 wall(double theta, double z, double extra = 0) const {
@@ -307,7 +307,7 @@ RootDimensions resolved_dimensions(const RootDimensions& dims, const LeafletShap
 
 double RootDimensions::coaptation_height() const {
   const double half = 0.5 * free_edge_length, rc = commissure_radius();
-  const double a = sector_half_angle * kPi / 180;
+  const double a = sector_half_angle * std::numbers::pi / 180;
   const double dx = rc * std::cos(a) - std::max(0.0, coaptation_offset), dy = rc * std::sin(a);
   return valve_height - std::sqrt(std::max(0.0, half * half - dx * dx - dy * dy));
 }
@@ -340,10 +340,10 @@ double wall_radius(const RootDimensions& d, double theta, double z) {
   // Commissural profile (on the cut planes, no sinus bulge): base -> commissure -> STJ.
   const double rc = z <= H ? Rb + (Rc - Rb) * smoothstep(z / H) : Rc + (Rt - Rc) * smoothstep((z - H) / (hs - H));
   // Mid-sinus profile: up to the maximum at zm, down to the STJ; zero slope at 0, zm and hs.
-  const double rs = z <= zm ? Rb + (Rs - Rb) * sq(std::sin(0.5 * kPi * z / zm))
-                            : Rt + (Rs - Rt) * sq(std::cos(0.5 * kPi * (z - zm) / (hs - zm)));
-  const double alpha = d.sector_half_angle * kPi / 180;
-  const double w = sq(std::cos(0.5 * kPi * std::clamp(theta / alpha, -1.0, 1.0)));  // 0 on the planes, flat there
+  const double rs = z <= zm ? Rb + (Rs - Rb) * sq(std::sin(0.5 * std::numbers::pi * z / zm))
+                            : Rt + (Rs - Rt) * sq(std::cos(0.5 * std::numbers::pi * (z - zm) / (hs - zm)));
+  const double alpha = d.sector_half_angle * std::numbers::pi / 180;
+  const double w = sq(std::cos(0.5 * std::numbers::pi * std::clamp(theta / alpha, -1.0, 1.0)));  // 0 on the planes, flat there
   return rc + w * (rs - rc);
 }
 

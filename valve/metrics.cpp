@@ -4,8 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
+#include <numbers>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -13,7 +12,6 @@
 namespace valsalva::valve {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kMmHg = 133.322e-6;  // MPa
 
 double dot3(const Point3& a, const Point3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
@@ -116,7 +114,7 @@ double goa_mm2(std::span<const Point3> free_edge, const Sector& sec) {
   std::vector<Point2> poly = {{0, 0}};
   const auto pts = to_sector(free_edge, sec);
   poly.insert(poly.end(), pts.begin(), pts.end());
-  const auto clipped = clip_to_wedge(poly, sec.half_angle_deg * kPi / 180);
+  const auto clipped = clip_to_wedge(poly, sec.half_angle_deg * std::numbers::pi / 180);
   return sec.copies * std::fabs(polygon_area(clipped));
 }
 
@@ -139,7 +137,7 @@ std::array<double, 3> principal_stresses(const double s[6]) {
     const double det = b00 * (b11 * b22 - b12 * b12) - b01 * (b01 * b22 - b12 * b02) + b02 * (b01 * b12 - b11 * b02);
     const double r = std::clamp(det / 2, -1.0, 1.0);
     const double phi = std::acos(r) / 3;
-    const double e1 = q + 2 * p * std::cos(phi), e3 = q + 2 * p * std::cos(phi + 2 * kPi / 3);
+    const double e1 = q + 2 * p * std::cos(phi), e3 = q + 2 * p * std::cos(phi + 2 * std::numbers::pi / 3);
     e = {e1, 3 * q - e1 - e3, e3};
   }
   return e;
@@ -356,23 +354,6 @@ std::string goa_systole_svg(std::span<const double> t, std::span<const double> g
   s += fmt::format("<polyline fill=\"none\" stroke=\"#2060c0\" stroke-width=\"2.5\" points=\"{}\"/>\n", pts);
   s += legend(f, 0, "#2060c0", 2.5, fmt::format("Valsalva (ET {:.0f} ms, max {:.3g} cm²)", 1e3 * et, gm));
   return s + "</svg>\n";
-}
-
-void write_file_atomic(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) throw std::runtime_error(fmt::format("{}: cannot write", tmp));
-    f << text;
-    f.flush();
-    if (!f) throw std::runtime_error(fmt::format("{}: write failed", tmp));
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw std::runtime_error(fmt::format("{}: cannot replace: {}", path, ec.message()));
-  }
 }
 
 }  // namespace valsalva::valve

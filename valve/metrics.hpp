@@ -98,8 +98,4 @@ std::string goa_svg(std::span<const double> t, std::span<const double> goa_cm2, 
 std::string goa_systole_svg(std::span<const double> t, std::span<const double> goa_cm2, const std::string& title,
                             const OpeningTimes& times);
 
-/// Writes `text` to `path` through `path.tmp` and a rename, so that readers never see a partial
-/// file. Throws std::runtime_error naming the path.
-void write_file_atomic(const std::string& path, const std::string& text);
-
 }  // namespace valsalva::valve

@@ -8,6 +8,8 @@
 
 #include <fmt/format.h>
 
+#include "core/file.hpp"
+#include "core/text.hpp"
 #include "solver/model.hpp"
 #include "solver/solver.hpp"
 #include "solver/state.hpp"
@@ -17,10 +19,7 @@ namespace {
 
 constexpr int L = solver::kLanes;
 
-std::string lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
+using core::lower;
 
 /// Leaflet stresses of one sample: the largest over the leaflet and at the critical elements.
 struct StressSample {
@@ -358,10 +357,10 @@ void ValveMonitor::write_files() {
   try {
     namespace fs = std::filesystem;
     const fs::path d(s.dir);
-    write_file_atomic((d / "goa.csv").string(), goa_csv(s.t, s.goa));
-    write_file_atomic((d / "goa.svg").string(), goa_svg(s.t, s.goa, traces, spec_.title, mt.times));
-    write_file_atomic((d / "goa_systole.svg").string(), goa_systole_svg(s.t, s.goa, spec_.title, mt.times));
-    write_file_atomic((d / "valve_metrics.json").string(), metrics_json(mt));
+    core::write_file_atomic((d / "goa.csv").string(), goa_csv(s.t, s.goa));
+    core::write_file_atomic((d / "goa.svg").string(), goa_svg(s.t, s.goa, traces, spec_.title, mt.times));
+    core::write_file_atomic((d / "goa_systole.svg").string(), goa_systole_svg(s.t, s.goa, spec_.title, mt.times));
+    core::write_file_atomic((d / "valve_metrics.json").string(), metrics_json(mt));
   } catch (const std::exception& e) {
     s.write_failed = true;
     s.warnings.push_back(fmt::format("valve measures not written: {}", e.what()));

@@ -11,6 +11,7 @@
 
 #include <fmt/format.h>
 
+#include "core/text.hpp"
 #include "parser/cdb/element_types.hpp"
 #include "parser/cdb/geometry.hpp"
 #include "parser/cdb/reader.hpp"
@@ -30,8 +31,7 @@ std::string_view part_by_name(PartBy p) {
 }
 
 std::optional<PartBy> parse_part_by(std::string_view s) {
-  std::string l;
-  for (char c : s) l += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const std::string l = core::lower(s);
   for (PartBy p : {PartBy::Type, PartBy::Mat, PartBy::Real, PartBy::Component})
     if (l == part_by_name(p)) return p;
   return std::nullopt;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <cstdint>
 #include <random>
 #include <string>
@@ -15,8 +16,6 @@
 using namespace valsalva::valve;
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 /// A beat of GOA (cm^2) every 1 ms over 857 ms: `base` until r0, linear to `top` at r1, held to
 /// f0, linear back to `base` at f1, held (times in ms, integers: the corners are samples).
@@ -42,7 +41,7 @@ std::vector<double> ar1(std::size_t n, double sigma, double phi, std::uint64_t s
   auto uniform = [&] { return (static_cast<double>(rng() >> 11) + 0.5) / 9007199254740992.0; };
   std::vector<double> e(n);
   for (std::size_t k = 0; k < n; ++k) {
-    const double w = std::sqrt(-2 * std::log(uniform())) * std::cos(2 * kPi * uniform());
+    const double w = std::sqrt(-2 * std::log(uniform())) * std::cos(2 * std::numbers::pi * uniform());
     e[k] = k == 0 ? sigma * w : phi * e[k - 1] + std::sqrt(1 - phi * phi) * sigma * w;
   }
   return e;

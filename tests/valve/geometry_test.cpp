@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <map>
 
 #include "parser/reader.hpp"
@@ -20,8 +21,7 @@ using V3 = std::array<double, 3>;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-const double kAlpha = kPi / 3;
+const double kAlpha = std::numbers::pi / 3;
 
 V3 sub(const V3& a, const V3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
 double dot(const V3& a, const V3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }

@@ -5,7 +5,9 @@
 
 #include <cmath>
 #include <filesystem>
+#include <numbers>
 
+#include "core/file.hpp"
 #include "tests/cdb/json.hpp"
 #include "valve/metrics.hpp"
 #include "valve_test_util.hpp"
@@ -14,13 +16,11 @@ using namespace valsalva::valve;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 /// Free edge along an arc of radius r from +a to -a degrees (commissure to commissure), n points.
 std::vector<Point3> arc(double r, double a_deg, int n, double z = 5) {
   std::vector<Point3> p;
   for (int k = 0; k < n; ++k) {
-    const double phi = (a_deg - 2 * a_deg * k / (n - 1)) * kPi / 180;
+    const double phi = (a_deg - 2 * a_deg * k / (n - 1)) * std::numbers::pi / 180;
     p.push_back({r * std::cos(phi), r * std::sin(phi), z + 0.3 * k});  // z varies: the projection drops it
   }
   return p;
@@ -45,12 +45,12 @@ TEST(ValveMetrics, ClipToWedge) {
   // Square [0, 2] x [-1, 1] against |y| <= x (half-angle 45 degrees): the triangle up to x = 1
   // (area 1) plus the rectangle [1, 2] x [-1, 1] (area 2).
   const std::vector<Point2> sq = {{0, -1}, {2, -1}, {2, 1}, {0, 1}};
-  EXPECT_NEAR(polygon_area(clip_to_wedge(sq, kPi / 4)), 3.0, 1e-12);
+  EXPECT_NEAR(polygon_area(clip_to_wedge(sq, std::numbers::pi / 4)), 3.0, 1e-12);
   // Entirely inside: unchanged; entirely outside: nothing.
   const std::vector<Point2> in = {{3, -0.5}, {4, -0.5}, {4, 0.5}, {3, 0.5}};
-  EXPECT_NEAR(polygon_area(clip_to_wedge(in, kPi / 3)), 1.0, 1e-12);
+  EXPECT_NEAR(polygon_area(clip_to_wedge(in, std::numbers::pi / 3)), 1.0, 1e-12);
   const std::vector<Point2> out = {{-3, -0.5}, {-2, -0.5}, {-2, 0.5}, {-3, 0.5}};
-  EXPECT_NEAR(polygon_area(clip_to_wedge(out, kPi / 3)), 0.0, 1e-12);
+  EXPECT_NEAR(polygon_area(clip_to_wedge(out, std::numbers::pi / 3)), 0.0, 1e-12);
 }
 
 TEST(ValveMetrics, ClosedFreeEdgeEnclosesNothing) {
@@ -59,11 +59,11 @@ TEST(ValveMetrics, ClosedFreeEdgeEnclosesNothing) {
   std::vector<Point3> fe;
   for (int k = 0; k <= 10; ++k) {
     const double r = 9.1 * (1 - k / 10.0);
-    fe.push_back({r * std::cos(kPi / 3), r * std::sin(kPi / 3), 7.16 + 10.64 * (1 - k / 10.0)});
+    fe.push_back({r * std::cos(std::numbers::pi / 3), r * std::sin(std::numbers::pi / 3), 7.16 + 10.64 * (1 - k / 10.0)});
   }
   for (int k = 9; k >= 0; --k) {
     const double r = 9.1 * (1 - k / 10.0);
-    fe.push_back({r * std::cos(kPi / 3), -r * std::sin(kPi / 3), 7.16 + 10.64 * (1 - k / 10.0)});
+    fe.push_back({r * std::cos(std::numbers::pi / 3), -r * std::sin(std::numbers::pi / 3), 7.16 + 10.64 * (1 - k / 10.0)});
   }
   EXPECT_NEAR(goa_mm2(fe, Sector{}), 0.0, 1e-12);
 }
@@ -73,26 +73,26 @@ TEST(ValveMetrics, ArcSpanningTheSectorGivesACircle) {
   for (int n : {3, 17, 401}) {
     const auto fe = arc(r, 60, n);
     // Exact: three times the inscribed polygon of the 120 degree sector.
-    const double exact = 3 * 0.5 * r * r * (n - 1) * std::sin((2 * kPi / 3) / (n - 1));
+    const double exact = 3 * 0.5 * r * r * (n - 1) * std::sin((2 * std::numbers::pi / 3) / (n - 1));
     EXPECT_NEAR(goa_mm2(fe, Sector{}), exact, 1e-9 * exact) << n << " points";
   }
-  EXPECT_NEAR(goa_mm2(arc(r, 60, 2001), Sector{}), kPi * r * r, 1e-5 * kPi * r * r);
+  EXPECT_NEAR(goa_mm2(arc(r, 60, 2001), Sector{}), std::numbers::pi * r * r, 1e-5 * std::numbers::pi * r * r);
   // MULT: a sixth model (half-angle 30, 6 copies) of the same circle.
   Sector sixth;
   sixth.half_angle_deg = 30;
   sixth.copies = 6;
-  EXPECT_NEAR(goa_mm2(arc(r, 30, 2001), sixth), kPi * r * r, 1e-5 * kPi * r * r);
+  EXPECT_NEAR(goa_mm2(arc(r, 30, 2001), sixth), std::numbers::pi * r * r, 1e-5 * std::numbers::pi * r * r);
 }
 
 TEST(ValveMetrics, FreeEdgeBeyondThePlanesIsClipped) {
   // An arc from +80 to -80 degrees: only the 120 degree sector counts, still pi r^2.
   const double r = 5;
-  EXPECT_NEAR(goa_mm2(arc(r, 80, 4001), Sector{}), kPi * r * r, 1e-4 * kPi * r * r);
+  EXPECT_NEAR(goa_mm2(arc(r, 80, 4001), Sector{}), std::numbers::pi * r * r, 1e-4 * std::numbers::pi * r * r);
   // Without clipping it would be larger: the check can fail.
   const auto pts = to_sector(arc(r, 80, 4001), Sector{});
   std::vector<Point2> poly = {{0, 0}};
   poly.insert(poly.end(), pts.begin(), pts.end());
-  EXPECT_GT(3 * std::fabs(polygon_area(poly)), 1.2 * kPi * r * r);
+  EXPECT_GT(3 * std::fabs(polygon_area(poly)), 1.2 * std::numbers::pi * r * r);
 }
 
 TEST(ValveMetrics, SectorFrameFollowsAxisAndBisector) {
@@ -280,7 +280,7 @@ TEST(ValveMetrics, FilesParseBack) {
   m.end_time = 0.4;
   m.run_message = "quote \" and backslash \\";
   m.complete = true;
-  write_file_atomic(dir.file("valve_metrics.json"), metrics_json(m));
+  valsalva::core::write_file_atomic(dir.file("valve_metrics.json"), metrics_json(m));
   const auto j = valsalva::testjson::Parser(valvetest::read_text(dir.file("valve_metrics.json"))).parse();
   EXPECT_NEAR(j["goa_max_cm2"].number, 2.25, 1e-9);
   EXPECT_NEAR(j["t_goa_max_s"].number, 0.2, 1e-9);
@@ -301,9 +301,8 @@ TEST(ValveMetrics, FilesParseBack) {
   EXPECT_TRUE(j["stress"]["belly"]["at_closure"]["von_mises_mpa"].is_null());
   EXPECT_EQ(j["run_message"].string, "quote \" and backslash \\");
   EXPECT_TRUE(j["complete"].boolean);
-  EXPECT_FALSE(std::filesystem::exists(dir.file("valve_metrics.json.tmp")));
 
-  write_file_atomic(dir.file("goa.csv"), goa_csv(t, g));
+  valsalva::core::write_file_atomic(dir.file("goa.csv"), goa_csv(t, g));
   const std::string csv = valvetest::read_text(dir.file("goa.csv"));
   EXPECT_EQ(csv.substr(0, csv.find('\n')), "time_s,goa_cm2");
   EXPECT_NE(csv.find("0.2,2.25\n"), std::string::npos);
@@ -321,7 +320,7 @@ TEST(ValveMetrics, FilesParseBack) {
   EXPECT_NE(sys.find("<polyline"), std::string::npos);
   EXPECT_NE(goa_systole_svg(t, g, "x", OpeningTimes{}).find("systole not complete"), std::string::npos);
   // Atomic replacement of an existing file.
-  write_file_atomic(dir.file("goa.csv"), "time_s,goa_cm2\n");
+  valsalva::core::write_file_atomic(dir.file("goa.csv"), "time_s,goa_cm2\n");
   EXPECT_EQ(valvetest::read_text(dir.file("goa.csv")), "time_s,goa_cm2\n");
-  EXPECT_THROW(write_file_atomic(dir.file("no/such/folder/x.csv"), "x"), std::runtime_error);
+  EXPECT_THROW(valsalva::core::write_file_atomic(dir.file("no/such/folder/x.csv"), "x"), std::runtime_error);
 }

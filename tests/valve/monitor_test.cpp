@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -18,7 +19,6 @@ using namespace valsalva;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 const double kR0 = 10, kA = kR0 * 0.5, kB = kR0 * std::sqrt(3.0) / 2;  // commissures at +-60 degrees
 
 /// Displacement of the middle free-edge node along x (mm): 0, up to 4 between 1 and 3 ms, held to

@@ -1,0 +1,75 @@
+// The shared utilities of core/: ASCII case conversion and atomic whole-file writes.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "core/file.hpp"
+#include "core/text.hpp"
+
+namespace fs = std::filesystem;
+using namespace valsalva;
+
+namespace {
+
+std::string read(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::ostringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+/// A fresh empty folder, removed at the end of the test.
+struct TempDir {
+  fs::path path;
+  explicit TempDir(const char* name)
+      : path(fs::temp_directory_path() / (std::string("valsalva_core_") + name + std::to_string(::getpid()))) {
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~TempDir() { fs::remove_all(path); }
+};
+
+TEST(CoreText, UpperAndLowerChangeAsciiLettersOnly) {
+  EXPECT_EQ(core::upper("*mat_Heart_tissue_title 1.5e-3"), "*MAT_HEART_TISSUE_TITLE 1.5E-3");
+  EXPECT_EQ(core::lower("C1 = &Pleaf"), "c1 = &pleaf");
+  // Bytes above 0x7f (UTF-8) pass through unchanged in the "C" locale.
+  EXPECT_EQ(core::upper("cm\xc2\xb2"), "CM\xc2\xb2");
+  EXPECT_EQ(core::upper(""), "");
+}
+
+TEST(CoreFile, WritesReplacesAndLeavesNoTemporary) {
+  TempDir dir("file");
+  const std::string p = (dir.path / "a.json").string();
+  // Bytes as given, a NUL and no newline translation included.
+  const std::string text("{\"x\": 1}\r\n\0tail", 15);
+  core::write_file_atomic(p, text);
+  EXPECT_EQ(read(p), text);
+  core::write_file_atomic(p, "short");
+  EXPECT_EQ(read(p), "short");
+  std::size_t files = 0;
+  for (const auto& e : fs::directory_iterator(dir.path)) files += e.is_regular_file() ? 1 : 0;
+  EXPECT_EQ(files, 1u);  // no temporary left beside it
+}
+
+TEST(CoreFile, AFolderThatIsNotThereIsAnErrorNamingThePath) {
+  TempDir dir("missing");
+  const std::string p = (dir.path / "no" / "such" / "x.csv").string();
+  try {
+    core::write_file_atomic(p, "x");
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(p), std::string::npos) << e.what();
+  }
+  // A target that is a folder: the rename fails, the temporary is removed.
+  fs::create_directories(dir.path / "d");
+  EXPECT_THROW(core::write_file_atomic((dir.path / "d").string(), "x"), std::runtime_error);
+  std::size_t entries = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir.path)) ++entries;
+  EXPECT_EQ(entries, 1u);
+}
+
+}  // namespace
