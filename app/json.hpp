@@ -6,6 +6,8 @@
 #include <string>
 #include <string_view>
 
+#include "core/json.hpp"
+
 namespace valsalva::app {
 
 class Json {
@@ -45,28 +47,8 @@ class Json {
     if (!first_) out_ += ',';
     first_ = false;
   }
-  void str(std::string_view s) {
-    out_ += '"';
-    for (unsigned char c : s) {
-      switch (c) {
-        case '"': out_ += "\\\""; break;
-        case '\\': out_ += "\\\\"; break;
-        case '\n': out_ += "\\n"; break;
-        case '\r': out_ += "\\r"; break;
-        case '\t': out_ += "\\t"; break;
-        default:
-          if (c < 0x20 || c >= 0x80) {
-            // Non-ASCII bytes (e.g. Latin-1 titles) as \u00XX so the output is always valid JSON.
-            char buf[8];
-            std::snprintf(buf, sizeof buf, "\\u%04x", c);
-            out_ += buf;
-          } else {
-            out_ += static_cast<char>(c);
-          }
-      }
-    }
-    out_ += '"';
-  }
+  // Non-ASCII bytes (e.g. Latin-1 titles) as \u00XX so the output is always valid JSON.
+  void str(std::string_view s) { core::append_json_string(out_, s, /*ascii_only=*/true); }
   std::string out_;
   bool first_ = true;
 };

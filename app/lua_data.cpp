@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "app/lua_internal.hpp"
+#include "core/json.hpp"
 
 namespace valsalva::lua {
 
@@ -37,26 +38,7 @@ std::string number_text(lua_State* L, int i) {
 }
 
 // ----- JSON encode --------------------------------------------------------------------------------
-void json_string(std::string& out, std::string_view s) {
-  out += '"';
-  for (unsigned char c : s) {
-    switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\r': out += "\\r"; break;
-      case '\t': out += "\\t"; break;
-      case '\b': out += "\\b"; break;
-      case '\f': out += "\\f"; break;
-      default:
-        if (c < 0x20)
-          out += fmt::format("\\u{:04x}", c);
-        else
-          out += static_cast<char>(c);  // UTF-8 passes through
-    }
-  }
-  out += '"';
-}
+using core::append_json_string;  // UTF-8 passes through
 
 /// Length n if the table's keys are exactly 1..n (n >= 0), else -1.
 lua_Integer array_length(lua_State* L, int t) {
@@ -101,7 +83,7 @@ void encode(lua_State* L, int i, int indent, int depth, std::string& out) {
     case LUA_TSTRING: {
       std::size_t n = 0;
       const char* s = lua_tolstring(L, i, &n);
-      json_string(out, std::string_view(s, n));
+      append_json_string(out, std::string_view(s, n));
       return;
     }
     case LUA_TLIGHTUSERDATA:
@@ -159,7 +141,7 @@ void encode(lua_State* L, int i, int indent, int depth, std::string& out) {
         if (!first) out += ',';
         first = false;
         newline(depth + 1);
-        json_string(out, k);
+        append_json_string(out, k);
         out += indent > 0 ? ": " : ":";
         encode(L, -1, indent, depth + 1, out);
         lua_pop(L, 1);

@@ -9,6 +9,8 @@
 
 #include <fmt/format.h>
 
+#include "core/json.hpp"
+
 namespace valsalva::valve {
 namespace {
 
@@ -22,13 +24,9 @@ std::string json_number(double v) {
 }
 
 std::string json_string(const std::string& s) {
-  std::string o = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') o += '\\', o += c;
-    else if (static_cast<unsigned char>(c) < 0x20) o += fmt::format("\\u{:04x}", static_cast<int>(c));
-    else o += c;
-  }
-  return o + "\"";
+  std::string o;
+  core::append_json_string(o, s);
+  return o;
 }
 
 std::string xml_escape(const std::string& s) {

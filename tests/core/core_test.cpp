@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "core/file.hpp"
+#include "core/json.hpp"
 #include "core/text.hpp"
 
 namespace fs = std::filesystem;
@@ -70,6 +71,25 @@ TEST(CoreFile, AFolderThatIsNotThereIsAnErrorNamingThePath) {
   std::size_t entries = 0;
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir.path)) ++entries;
   EXPECT_EQ(entries, 1u);
+}
+
+}  // namespace
+
+namespace {
+
+std::string json(std::string_view s, bool ascii_only = false) {
+  std::string out = "x:";
+  valsalva::core::append_json_string(out, s, ascii_only);
+  return out;
+}
+
+TEST(CoreJson, StringsEscapedByTheOneRule) {
+  EXPECT_EQ(json("plain"), "x:\"plain\"");  // appends to what is there
+  EXPECT_EQ(json("q\" b\\ n\n r\r t\t b\b f\f"), "x:\"q\\\" b\\\\ n\\n r\\r t\\t b\\b f\\f\"");
+  EXPECT_EQ(json(std::string_view("\x01\x1f\0", 3)), "x:\"\\u0001\\u001f\\u0000\"");
+  EXPECT_EQ(json("cm\xc2\xb2"), "x:\"cm\xc2\xb2\"");                  // UTF-8 passes
+  EXPECT_EQ(json("cm\xc2\xb2", true), "x:\"cm\\u00c2\\u00b2\"");      // or each byte escaped
+  EXPECT_EQ(json("\x7f", true), "x:\"\x7f\"");                        // DEL is not a JSON control
 }
 
 }  // namespace
