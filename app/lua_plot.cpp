@@ -9,6 +9,7 @@
 #include <fmt/printf.h>
 
 #include "app/lua_internal.hpp"
+#include "core/xml.hpp"
 
 namespace valsalva::lua {
 
@@ -16,22 +17,6 @@ namespace {
 
 const char* const kPalette[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd",
                                 "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
-
-std::string xml(std::string_view s) {
-  std::string r;
-  for (char c : s) {
-    switch (c) {
-      case '<': r += "&lt;"; break;
-      case '>': r += "&gt;"; break;
-      case '&': r += "&amp;"; break;
-      case '"': r += "&quot;"; break;
-      case '\'': r += "&apos;"; break;
-      default:
-        if (static_cast<unsigned char>(c) >= 0x20 || c == '\t') r += c;  // XML forbids other controls
-    }
-  }
-  return r;
-}
 
 struct Axis {
   double lo = 0, hi = 1;
@@ -184,7 +169,7 @@ std::string svg_head(const Common& c) {
       c.frame.width, c.frame.height);
   if (!c.title.empty())
     s += fmt::format("<text x=\"{:.1f}\" y=\"28\" text-anchor=\"middle\" font-size=\"16\" font-weight=\"bold\">{}</text>\n",
-                     c.frame.width / 2, xml(c.title));
+                     c.frame.width / 2, core::xml_text(c.title));
   return s;
 }
 
@@ -198,7 +183,7 @@ std::string svg_axes(const Common& c, const Axis* xa, const Axis& ya) {
     s += fmt::format("<line x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\" stroke=\"#e0e0e0\"/>\n", x0, y, x1, y);
     s += fmt::format("<line x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\" stroke=\"black\"/>\n", x0 - 5, y, x0, y);
     s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"end\">{}</text>\n", x0 - 8, y + 4,
-                     xml(tick_label(ya, t)));
+                     core::xml_text(tick_label(ya, t)));
   }
   if (xa)
     for (double t : xa->ticks) {
@@ -206,16 +191,16 @@ std::string svg_axes(const Common& c, const Axis* xa, const Axis& ya) {
       s += fmt::format("<line x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\" stroke=\"#e0e0e0\"/>\n", x, y1, x, y0);
       s += fmt::format("<line x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\" stroke=\"black\"/>\n", x, y0, x, y0 + 5);
       s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">{}</text>\n", x, y0 + 20,
-                       xml(tick_label(*xa, t)));
+                       core::xml_text(tick_label(*xa, t)));
     }
   s += fmt::format("<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" fill=\"none\" stroke=\"black\"/>\n",
                    x0, y1, x1 - x0, y0 - y1);
   if (!c.xlabel.empty())
     s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">{}</text>\n", (x0 + x1) / 2,
-                     f.height - 18, xml(c.xlabel));
+                     f.height - 18, core::xml_text(c.xlabel));
   if (!c.ylabel.empty())
     s += fmt::format("<text x=\"20\" y=\"{0:.1f}\" text-anchor=\"middle\" transform=\"rotate(-90 20 {0:.1f})\">{1}</text>\n",
-                     (y0 + y1) / 2, xml(c.ylabel));
+                     (y0 + y1) / 2, core::xml_text(c.ylabel));
   s += "</g>\n";
   return s;
 }
@@ -238,7 +223,7 @@ std::string svg_legend(const Frame& f, const std::vector<std::pair<std::string, 
     else
       s += fmt::format("<line x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\" stroke=\"{}\" stroke-width=\"2\"/>\n",
                        x + 6, ly - 4, x + 24, ly - 4, entries[i].second);
-    s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\">{}</text>\n", x + 30, ly, xml(entries[i].first));
+    s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\">{}</text>\n", x + 30, ly, core::xml_text(entries[i].first));
   }
   return s + "</g>\n";
 }
@@ -349,7 +334,7 @@ int l_lines(lua_State* L) {
                        "stroke-dasharray=\"6 4\"/>\n",
                        f.left, y, f.width - f.right, y);
     if (!h.second.empty())
-      svg += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" fill=\"#555555\">{}</text>\n", f.left + 6, y - 5, xml(h.second));
+      svg += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" fill=\"#555555\">{}</text>\n", f.left + 6, y - 5, core::xml_text(h.second));
   }
   for (const auto& v : vlines) {
     if (!usable(v.first, logx)) continue;
@@ -358,7 +343,7 @@ int l_lines(lua_State* L) {
                        "stroke-dasharray=\"6 4\"/>\n",
                        x, f.top, x, f.height - f.bottom);
     if (!v.second.empty())
-      svg += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" fill=\"#555555\">{}</text>\n", x + 4, f.top + 14, xml(v.second));
+      svg += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" fill=\"#555555\">{}</text>\n", x + 4, f.top + 14, core::xml_text(v.second));
   }
   std::vector<std::pair<std::string, std::string>> legend;
   for (const auto& s : series) {
@@ -371,7 +356,7 @@ int l_lines(lua_State* L) {
       }
       runs.back() += fmt::format("{}{:.1f},{:.1f}", runs.back().empty() ? "" : " ", f.px(xa, s.x[k]), f.py(ya, s.y[k]));
     }
-    svg += fmt::format("<g class=\"series\"><title>{}</title>\n", xml(s.name));
+    svg += fmt::format("<g class=\"series\"><title>{}</title>\n", core::xml_text(s.name));
     for (const auto& r : runs)
       if (!r.empty())
         svg += fmt::format("<polyline points=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"2\"{}/>\n", r, s.color,
@@ -435,13 +420,13 @@ int l_bars(lua_State* L) {
       svg += fmt::format("<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" fill=\"{}\">"
                          "<title>{}</title></rect>\n",
                          x, top, bw * 0.95, h, color,
-                         xml(fmt::format("{}{}{}", s.name, s.name.empty() ? "" : ": ", fmt::sprintf(format, s.y[g]))));
+                         core::xml_text(fmt::format("{}{}{}", s.name, s.name.empty() ? "" : ": ", fmt::sprintf(format, s.y[g]))));
       svg += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\" font-size=\"11\">{}</text>\n",
-                         x + bw * 0.475, s.y[g] >= 0 ? top - 4 : top + h + 13, xml(fmt::sprintf(format, s.y[g])));
+                         x + bw * 0.475, s.y[g] >= 0 ? top - 4 : top + h + 13, core::xml_text(fmt::sprintf(format, s.y[g])));
     }
     if (g < labels.size())
       svg += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">{}</text>\n", gx + gw / 2,
-                         f.height - f.bottom + 20, xml(labels[g]));
+                         f.height - f.bottom + 20, core::xml_text(labels[g]));
   }
   svg += fmt::format("<line x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\" stroke=\"black\"/>\n", f.left, y0,
                      f.width - f.right, y0);

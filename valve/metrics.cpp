@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "core/json.hpp"
+#include "core/xml.hpp"
 
 namespace valsalva::valve {
 namespace {
@@ -26,20 +27,6 @@ std::string json_number(double v) {
 std::string json_string(const std::string& s) {
   std::string o;
   core::append_json_string(o, s);
-  return o;
-}
-
-std::string xml_escape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    switch (c) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      default: o += c;
-    }
-  }
   return o;
 }
 
@@ -214,7 +201,7 @@ std::string svg_open(const Frame& f, const std::string& title) {
       f.W, f.H);
   s += fmt::format("<rect x=\"0\" y=\"0\" width=\"{}\" height=\"{}\" fill=\"white\"/>\n", f.W, f.H);
   s += fmt::format("<text x=\"{}\" y=\"22\" text-anchor=\"middle\" font-size=\"14\">{}</text>\n", f.W / 2,
-                   xml_escape(title));
+                   core::xml_text(title));
   s += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"black\"/>\n", f.L, f.T,
                    f.pw(), f.ph());
   return s;
@@ -254,7 +241,7 @@ std::string legend(const Frame& f, int k, const char* colour, double width, cons
   return fmt::format(
       "<line x1=\"{0}\" y1=\"{1}\" x2=\"{2}\" y2=\"{1}\" stroke=\"{3}\" stroke-width=\"{4}\"/>"
       "<text x=\"{5}\" y=\"{6}\">{7}</text>\n",
-      f.L + 10, f.T + 14 + 16 * k, f.L + 34, colour, width, f.L + 40, f.T + 18 + 16 * k, xml_escape(label));
+      f.L + 10, f.T + 14 + 16 * k, f.L + 34, colour, width, f.L + 40, f.T + 18 + 16 * k, core::xml_text(label));
 }
 
 }  // namespace

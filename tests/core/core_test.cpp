@@ -10,6 +10,7 @@
 #include "core/file.hpp"
 #include "core/json.hpp"
 #include "core/text.hpp"
+#include "core/xml.hpp"
 
 namespace fs = std::filesystem;
 using namespace valsalva;
@@ -90,6 +91,15 @@ TEST(CoreJson, StringsEscapedByTheOneRule) {
   EXPECT_EQ(json("cm\xc2\xb2"), "x:\"cm\xc2\xb2\"");                  // UTF-8 passes
   EXPECT_EQ(json("cm\xc2\xb2", true), "x:\"cm\\u00c2\\u00b2\"");      // or each byte escaped
   EXPECT_EQ(json("\x7f", true), "x:\"\x7f\"");                        // DEL is not a JSON control
+}
+
+}  // namespace
+
+namespace {
+
+TEST(CoreXml, EntitiesAndForbiddenControls) {
+  EXPECT_EQ(valsalva::core::xml_text("a<b & \"c\" 'd'>"), "a&lt;b &amp; &quot;c&quot; &apos;d&apos;&gt;");
+  EXPECT_EQ(valsalva::core::xml_text("tab\tnl\x01 cm\xc2\xb2"), "tab\tnl cm\xc2\xb2");  // \x01 dropped
 }
 
 }  // namespace
