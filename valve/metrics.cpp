@@ -4,16 +4,17 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
+#include <numbers>
 #include <stdexcept>
 
 #include <fmt/format.h>
 
+#include "core/json.hpp"
+#include "core/xml.hpp"
+
 namespace valsalva::valve {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kMmHg = 133.322e-6;  // MPa
 
 double dot3(const Point3& a, const Point3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
@@ -24,26 +25,8 @@ std::string json_number(double v) {
 }
 
 std::string json_string(const std::string& s) {
-  std::string o = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') o += '\\', o += c;
-    else if (static_cast<unsigned char>(c) < 0x20) o += fmt::format("\\u{:04x}", static_cast<int>(c));
-    else o += c;
-  }
-  return o + "\"";
-}
-
-std::string xml_escape(const std::string& s) {
   std::string o;
-  for (char c : s) {
-    switch (c) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      default: o += c;
-    }
-  }
+  core::append_json_string(o, s);
   return o;
 }
 
@@ -116,7 +99,7 @@ double goa_mm2(std::span<const Point3> free_edge, const Sector& sec) {
   std::vector<Point2> poly = {{0, 0}};
   const auto pts = to_sector(free_edge, sec);
   poly.insert(poly.end(), pts.begin(), pts.end());
-  const auto clipped = clip_to_wedge(poly, sec.half_angle_deg * kPi / 180);
+  const auto clipped = clip_to_wedge(poly, sec.half_angle_deg * std::numbers::pi / 180);
   return sec.copies * std::fabs(polygon_area(clipped));
 }
 
@@ -139,7 +122,7 @@ std::array<double, 3> principal_stresses(const double s[6]) {
     const double det = b00 * (b11 * b22 - b12 * b12) - b01 * (b01 * b22 - b12 * b02) + b02 * (b01 * b12 - b11 * b02);
     const double r = std::clamp(det / 2, -1.0, 1.0);
     const double phi = std::acos(r) / 3;
-    const double e1 = q + 2 * p * std::cos(phi), e3 = q + 2 * p * std::cos(phi + 2 * kPi / 3);
+    const double e1 = q + 2 * p * std::cos(phi), e3 = q + 2 * p * std::cos(phi + 2 * std::numbers::pi / 3);
     e = {e1, 3 * q - e1 - e3, e3};
   }
   return e;
@@ -218,7 +201,7 @@ std::string svg_open(const Frame& f, const std::string& title) {
       f.W, f.H);
   s += fmt::format("<rect x=\"0\" y=\"0\" width=\"{}\" height=\"{}\" fill=\"white\"/>\n", f.W, f.H);
   s += fmt::format("<text x=\"{}\" y=\"22\" text-anchor=\"middle\" font-size=\"14\">{}</text>\n", f.W / 2,
-                   xml_escape(title));
+                   core::xml_text(title));
   s += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"black\"/>\n", f.L, f.T,
                    f.pw(), f.ph());
   return s;
@@ -258,7 +241,7 @@ std::string legend(const Frame& f, int k, const char* colour, double width, cons
   return fmt::format(
       "<line x1=\"{0}\" y1=\"{1}\" x2=\"{2}\" y2=\"{1}\" stroke=\"{3}\" stroke-width=\"{4}\"/>"
       "<text x=\"{5}\" y=\"{6}\">{7}</text>\n",
-      f.L + 10, f.T + 14 + 16 * k, f.L + 34, colour, width, f.L + 40, f.T + 18 + 16 * k, xml_escape(label));
+      f.L + 10, f.T + 14 + 16 * k, f.L + 34, colour, width, f.L + 40, f.T + 18 + 16 * k, core::xml_text(label));
 }
 
 }  // namespace
@@ -356,23 +339,6 @@ std::string goa_systole_svg(std::span<const double> t, std::span<const double> g
   s += fmt::format("<polyline fill=\"none\" stroke=\"#2060c0\" stroke-width=\"2.5\" points=\"{}\"/>\n", pts);
   s += legend(f, 0, "#2060c0", 2.5, fmt::format("Valsalva (ET {:.0f} ms, max {:.3g} cm²)", 1e3 * et, gm));
   return s + "</svg>\n";
-}
-
-void write_file_atomic(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) throw std::runtime_error(fmt::format("{}: cannot write", tmp));
-    f << text;
-    f.flush();
-    if (!f) throw std::runtime_error(fmt::format("{}: write failed", tmp));
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw std::runtime_error(fmt::format("{}: cannot replace: {}", path, ec.message()));
-  }
 }
 
 }  // namespace valsalva::valve
