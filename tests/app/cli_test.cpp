@@ -12,12 +12,7 @@
 
 namespace {
 
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
+using vt::slurp;
 
 /// decks/default.k run for 6 ms (three d3plot states, 2.5 ms apart) into `dir`.
 std::string strip_run(const vt::TempDir& t) {

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include <unistd.h>  // getpid
@@ -12,6 +13,12 @@
 #include "parser/reader.hpp"
 
 namespace vt {
+
+/// The whole content of a file, byte for byte (empty when it cannot be read).
+inline std::string slurp(const std::filesystem::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+}
 
 /// A fresh folder under the system temp dir, removed when the object dies.
 struct TempDir {
@@ -51,10 +58,6 @@ inline Run run_cli(const std::string& args) {
   int st = std::system(cmd.c_str());
   Run r;
   r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  auto slurp = [](const std::string& p) {
-    std::ifstream f(p);
-    return std::string((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-  };
   r.out = slurp(out);
   r.err = slurp(err);
   return r;

@@ -5,6 +5,7 @@
 // message both commands must print.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -47,12 +48,7 @@ std::vector<std::filesystem::path> decks() {
   return out;
 }
 
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
+using vt::slurp;
 
 }  // namespace
 
