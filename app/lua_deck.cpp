@@ -240,25 +240,6 @@ deck::Curve& curve_of(Ref& r) {
   return r.deck->curves[static_cast<std::size_t>(r.index)];
 }
 
-/// The header fields of *DEFINE_CURVE by LS-DYNA name, with their position (for ParamUse::field).
-struct CurveField {
-  const char* name;
-  int field;
-};
-const CurveField kCurveFields[] = {{"LCID", 0}, {"SIDR", 1}, {"SFA", 2},    {"SFO", 3},
-                                   {"OFFA", 4}, {"OFFO", 5}, {"DATTYP", 6}, {"LCINT", 7}};
-const char* const kCurveFieldNames = "LCID, SIDR, SFA, SFO, OFFA, OFFO, DATTYP, LCINT";
-
-double* curve_real(deck::Curve& c, int field) {
-  switch (field) {
-    case 2: return &c.sfa;
-    case 3: return &c.sfo;
-    case 4: return &c.offa;
-    case 5: return &c.offo;
-    default: return nullptr;
-  }
-}
-
 /// curve:scale(fy [, fx]): multiplies the ordinates (and the abscissas by fx) of the points as given,
 /// so that SFO/SFA, even when they come from parameters, keep their meaning.
 int curve_scale(lua_State* L) {
@@ -343,15 +324,14 @@ int curve_index(lua_State* L) {
   deck::Curve& c = curve_of(check_ref(L, 1, kCurveMeta, "curve"));
   if (lua_type(L, 2) != LUA_TSTRING) throw Error("curve: field names are strings");
   const std::string key = lua_tostring(L, 2), k = upper(key);
-  for (const auto& f : kCurveFields)
-    if (k == f.name) {
-      switch (f.field) {
-        case 0: lua_pushinteger(L, c.id); break;
-        case 1: lua_pushinteger(L, c.sidr); break;
-        case 6: lua_pushinteger(L, c.dattyp); break;
-        case 7: lua_pushinteger(L, c.lcint); break;
-        default: lua_pushnumber(L, *curve_real(c, f.field));
-      }
+  for (int field = 0; field < static_cast<int>(deck::kCurveHeader.size()); ++field)
+    if (k == deck::kCurveHeader[field].name) {
+      if (field == 0)
+        lua_pushinteger(L, c.id);
+      else if (deck::kCurveHeader[field].integer)
+        lua_pushinteger(L, static_cast<lua_Integer>(c.header(field)));
+      else
+        lua_pushnumber(L, c.header(field));
       return 1;
     }
   if (k == "TITLE") {
@@ -365,7 +345,7 @@ int curve_index(lua_State* L) {
     }
   throw Error(fmt::format("*DEFINE_CURVE {} has no field {}; valid fields: {}, TITLE; methods: scale, points, "
                           "set_points, eval, id",
-                          c.id, k, kCurveFieldNames));
+                          c.id, k, deck::kCurveHeaderNames));
 }
 
 int curve_newindex(lua_State* L) {
@@ -376,20 +356,15 @@ int curve_newindex(lua_State* L) {
     c.title = arg_string(L, 3, "curve TITLE");
     return 0;
   }
-  for (const auto& f : kCurveFields)
-    if (k == f.name) {
+  for (int field = 0; field < static_cast<int>(deck::kCurveHeader.size()); ++field)
+    if (k == deck::kCurveHeader[field].name) {
       const double v = arg_number(L, 3, fmt::format("curve field {}", k).c_str());
-      switch (f.field) {
-        case 0: throw Error("curve LCID cannot be changed here (loads refer to it)");
-        case 1: c.sidr = static_cast<int>(v); break;
-        case 6: c.dattyp = static_cast<int>(v); break;
-        case 7: c.lcint = static_cast<int>(v); break;
-        default: *curve_real(c, f.field) = v;
-      }
-      std::erase_if(c.params, [&](const deck::ParamUse& u) { return u.field == f.field; });
+      if (field == 0) throw Error("curve LCID cannot be changed here (loads refer to it)");
+      c.set_header(field, v);
+      std::erase_if(c.params, [&](const deck::ParamUse& u) { return u.field == field; });
       return 0;
     }
-  throw Error(fmt::format("*DEFINE_CURVE {} has no field {}; valid fields: {}, TITLE", c.id, k, kCurveFieldNames));
+  throw Error(fmt::format("*DEFINE_CURVE {} has no field {}; valid fields: {}, TITLE", c.id, k, deck::kCurveHeaderNames));
 }
 
 int curve_tostring(lua_State* L) {

@@ -148,6 +148,34 @@ double Curve::eval(double x) const {
   return sfo * y + offo;
 }
 
+double Curve::header(int k) const {
+  switch (k) {
+    case 0: return static_cast<double>(id);
+    case 1: return sidr;
+    case 2: return sfa;
+    case 3: return sfo;
+    case 4: return offa;
+    case 5: return offo;
+    case 6: return dattyp;
+    case 7: return lcint;
+    default: return 0;
+  }
+}
+
+void Curve::set_header(int k, double v) {
+  switch (k) {
+    case 0: id = static_cast<Id>(v); break;
+    case 1: sidr = static_cast<int>(v); break;
+    case 2: sfa = v == 0 ? 1.0 : v; break;
+    case 3: sfo = v == 0 ? 1.0 : v; break;
+    case 4: offa = v; break;
+    case 5: offo = v; break;
+    case 6: dattyp = static_cast<int>(v); break;
+    case 7: lcint = static_cast<int>(v); break;
+    default: break;
+  }
+}
+
 // ----- Deck lookups ----------------------------------------------------------------------------
 void Deck::reindex() {
   node_lookup.build(nodes.id);
@@ -260,15 +288,9 @@ bool Deck::set_parameter(std::string_view name, double value) {
       if (auto v = value_of(u)) r.values[u.field] = *v;
   for (auto& c : curves)
     for (const auto& u : c.params) {
-      auto v = value_of(u);
-      if (!v) continue;
-      switch (u.field) {
-        case 2: c.sfa = *v == 0 ? 1 : *v; break;
-        case 3: c.sfo = *v == 0 ? 1 : *v; break;
-        case 4: c.offa = *v; break;
-        case 5: c.offo = *v; break;
-        default: break;
-      }
+      // Only the real fields re-resolve; the integer ones keep the value read.
+      if (u.field >= kCurveHeader.size() || kCurveHeader[u.field].integer) continue;
+      if (auto v = value_of(u)) c.set_header(u.field, *v);
     }
   return true;
 }

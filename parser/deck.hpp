@@ -143,6 +143,23 @@ struct Set {
   SourceLoc loc;
 };
 
+/// One field of *DEFINE_CURVE card 1; kCurveHeader lists them in card order (the index is the
+/// field number of ParamUse::field and of Curve::header).
+struct CurveField {
+  const char* name;
+  bool integer;  ///< written as an integer (LCID, SIDR, DATTYP, LCINT)
+  double blank;  ///< the value a blank or 0 field means (1 for the scale factors SFA, SFO)
+};
+inline constexpr std::array<CurveField, 8> kCurveHeader = {{{"LCID", true, 0},
+                                                           {"SIDR", true, 0},
+                                                           {"SFA", false, 1},
+                                                           {"SFO", false, 1},
+                                                           {"OFFA", false, 0},
+                                                           {"OFFO", false, 0},
+                                                           {"DATTYP", true, 0},
+                                                           {"LCINT", true, 0}}};
+inline constexpr const char* kCurveHeaderNames = "LCID, SIDR, SFA, SFO, OFFA, OFFO, DATTYP, LCINT";
+
 struct Curve {
   Id id = 0;
   std::string title;
@@ -155,6 +172,11 @@ struct Curve {
   /// Value at abscissa x: y = SFO * o(x / SFA - OFFA) + OFFO, linear interpolation, constant beyond
   /// the ends (LS-DYNA extrapolates; decks should define curves past ENDTIM).
   double eval(double x) const;
+  /// Header field k (0 LCID .. 7 LCINT, as kCurveHeader) as stored.
+  double header(int k) const;
+  /// Sets header field k from a card value: 0 means the field's blank value (SFA, SFO: 1);
+  /// the integer fields are truncated.
+  void set_header(int k, double v);
 };
 
 struct Parameter {

@@ -1610,15 +1610,8 @@ class Reader {
     Record h;
     if (!read_header(b, spec, options, fmt, h, pos)) return;
     Curve c;
-    c.id = static_cast<Id>(h.values[0]);
+    for (int k = 0; k < static_cast<int>(kCurveHeader.size()); ++k) c.set_header(k, h.values[k]);
     c.title = h.title;
-    c.sidr = static_cast<int>(h.values[1]);
-    c.sfa = h.values[2] == 0 ? 1.0 : h.values[2];
-    c.sfo = h.values[3] == 0 ? 1.0 : h.values[3];
-    c.offa = h.values[4];
-    c.offo = h.values[5];
-    c.dattyp = static_cast<int>(h.values[6]);
-    c.lcint = static_cast<int>(h.values[7]);
     c.params = h.params;
     c.loc = h.loc;
     std::vector<FieldValue> vals;

@@ -2,6 +2,7 @@
 // not fit the standard widths is written in long format with the '+' suffix).
 #include "parser/writer.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -345,22 +346,27 @@ void write_sets(Out& o) {
 }
 
 void write_curves(Out& o) {
-  static const std::vector<FieldSpec> head = {fi("LCID", 10), fi("SIDR", 10), fr("SFA", 10), fr("SFO", 10),
-                                              fr("OFFA", 10), fr("OFFO", 10), fi("DATTYP", 10), fi("LCINT", 10)};
+  static const std::vector<FieldSpec> head = [] {
+    std::vector<FieldSpec> h;
+    for (const CurveField& f : kCurveHeader) h.push_back(f.integer ? fi(f.name, 10) : fr(f.name, 10));
+    return h;
+  }();
   static const std::vector<FieldSpec> pt = {fr("A1", 20), fr("O1", 20)};
   for (const Curve& c : o.deck.curves) {
     const bool title = !c.title.empty();
     o.block(title ? "*DEFINE_CURVE_TITLE" : "*DEFINE_CURVE", [&](CardWriter& cw, std::vector<std::string>& lines) {
       if (title) lines.push_back(c.title);
-      auto param_or = [&](int field, double value, double blank) -> std::string {
-        if (o.opt.keep_parameters)
-          for (const auto& p : c.params)
-            if (p.field == field) return param_text(p);
-        return value == blank ? std::string() : cw.number(value, head[field]);
-      };
-      lines.push_back(cw.card(head, {cw.number(static_cast<double>(c.id), head[0]), param_or(1, c.sidr, 0),
-                                     param_or(2, c.sfa, 1), param_or(3, c.sfo, 1), param_or(4, c.offa, 0),
-                                     param_or(5, c.offo, 0), param_or(6, c.dattyp, 0), param_or(7, c.lcint, 0)}));
+      // LCID always as a number; the other fields as their parameter reference, or blank for their default.
+      std::vector<std::string> v = {cw.number(c.header(0), head[0])};
+      for (int field = 1; field < static_cast<int>(kCurveHeader.size()); ++field) {
+        const auto p = std::find_if(c.params.begin(), c.params.end(), [&](const ParamUse& u) { return u.field == field; });
+        const double value = c.header(field);
+        if (o.opt.keep_parameters && p != c.params.end())
+          v.push_back(param_text(*p));
+        else
+          v.push_back(value == kCurveHeader[field].blank ? std::string() : cw.number(value, head[field]));
+      }
+      lines.push_back(cw.card(head, v));
       for (std::size_t k = 0; k < c.a.size(); ++k)
         lines.push_back(cw.card(pt, {cw.number(c.a[k], pt[0]), cw.number(c.o[k], pt[1])}));
     });
