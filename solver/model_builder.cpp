@@ -10,6 +10,7 @@
 
 #include <fmt/format.h>
 
+#include "core/hex_geometry.hpp"
 #include "materials/material_axes.hpp"
 #include "solver/model.hpp"
 #include "solver/shell_inertia.hpp"
@@ -36,9 +37,9 @@ std::size_t Model::shell_count() const {
 namespace {
 
 constexpr int L = kLanes;
-constexpr double kXi[8] = {-1, 1, 1, -1, -1, 1, 1, -1};
-constexpr double kEta[8] = {-1, -1, 1, 1, -1, -1, 1, 1};
-constexpr double kZeta[8] = {-1, -1, -1, -1, 1, 1, 1, 1};
+using hex::kEta;
+using hex::kXi;
+using hex::kZeta;
 
 /// Keyword families that change the physics: when one of them is unsupported, `run` refuses the
 /// deck rather than solving a different problem.
@@ -443,17 +444,17 @@ class Builder {
       } else {
         // Centre Jacobian (one-point) and the 8 Gauss points (volume, mass, selective reduced).
         double Jc[9];
-        jacobian(X, 0, 0, 0, Jc);
+        hex::jacobian(X, 0, 0, 0, Jc);
         double inv_c[9];
-        const double detc = invert3(Jc, inv_c);
+        const double detc = hex::invert3(Jc, inv_c);
         if (form == SolidBlock::Form::Hex1)
           for (int c = 0; c < 9; ++c) b.ref[(bt * 9 + c) * L + l] = inv_c[c];
-        const double g = 1.0 / std::sqrt(3.0);
+        const double g = hex::gauss_point();
         for (int gp = 0; gp < 8; ++gp) {
           double J[9], inv[9];
           const double xg = g * kXi[gp], eg = g * kEta[gp], zg = g * kZeta[gp];
-          jacobian(X, xg, eg, zg, J);
-          const double det = invert3(J, inv);
+          hex::jacobian(X, xg, eg, zg, J);
+          const double det = hex::invert3(J, inv);
           if (q < b.count && !(det > 0) && !(form == SolidBlock::Form::Hex1 && detc > 0 && degenerate(nodes)))
             fail(s.loc[e], fmt::format("{} (part {}): negative Jacobian {:.4g} at Gauss point {}; expected nodes 1-4 "
                                        "and 5-8 on opposite faces with the same circulation (right-handed)",
@@ -500,38 +501,10 @@ class Builder {
     return u.size() < 8;
   }
 
-  static void jacobian(const double (*X)[3], double xi, double eta, double zeta, double J[9]) {
-    for (int i = 0; i < 9; ++i) J[i] = 0;
-    for (int k = 0; k < 8; ++k) {
-      const double d[3] = {0.125 * kXi[k] * (1 + eta * kEta[k]) * (1 + zeta * kZeta[k]),
-                           0.125 * kEta[k] * (1 + xi * kXi[k]) * (1 + zeta * kZeta[k]),
-                           0.125 * kZeta[k] * (1 + xi * kXi[k]) * (1 + eta * kEta[k])};
-      for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) J[3 * i + j] += X[k][i] * d[j];
-    }
-  }
-
-  static double invert3(const double J[9], double inv[9]) {
-    const double a = J[0], b = J[1], c = J[2], d = J[3], e = J[4], f = J[5], g = J[6], h = J[7], i = J[8];
-    const double A = e * i - f * h, B = -(d * i - f * g), C = d * h - e * g;
-    const double det = a * A + b * B + c * C;
-    const double r = det != 0 ? 1 / det : 0;
-    inv[0] = A * r;
-    inv[1] = -(b * i - c * h) * r;
-    inv[2] = (b * f - c * e) * r;
-    inv[3] = B * r;
-    inv[4] = (a * i - c * g) * r;
-    inv[5] = -(a * f - c * d) * r;
-    inv[6] = C * r;
-    inv[7] = -(a * h - b * g) * r;
-    inv[8] = (a * e - b * d) * r;
-    return det;
-  }
-
   /// Inverts into a batch-blocked destination (stride between components).
   static double invert(const double J[9], double* out, std::size_t stride) {
     double inv[9];
-    const double det = invert3(J, inv);
+    const double det = hex::invert3(J, inv);
     for (int c = 0; c < 9; ++c) out[c * stride] = inv[c];
     return det;
   }

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/hex_geometry.hpp"
 #include "solver/fastmath.hpp"
 #include "solver/kernels.hpp"
 
@@ -14,9 +15,9 @@ namespace {
 
 constexpr int L = kLanes;
 // Isoparametric node coordinates (LS-DYNA order: 1-4 bottom face, 5-8 top face).
-constexpr double kXi[8] = {-1, 1, 1, -1, -1, 1, 1, -1};
-constexpr double kEta[8] = {-1, -1, 1, 1, -1, -1, 1, 1};
-constexpr double kZeta[8] = {-1, -1, -1, -1, 1, 1, 1, 1};
+using hex::kEta;
+using hex::kXi;
+using hex::kZeta;
 // Hourglass base vectors: eta*zeta, zeta*xi, xi*eta, xi*eta*zeta.
 constexpr double kGamma[4][8] = {{1, 1, -1, -1, -1, -1, 1, 1},
                                  {1, -1, -1, 1, -1, 1, 1, -1},
@@ -602,7 +603,7 @@ BatchResult hex2(const SolidBlock& blk, SolidBlockState& st, std::size_t b, cons
       V[1][k][l] = nv.vy[n];
       V[2][k][l] = nv.vz[n];
     }
-  const double gp = 1.0 / std::sqrt(3.0);
+  const double gp = hex::gauss_point();
   alignas(64) double Bg[8][3][8][L], wJ[8][L], rmid[8][L], Fg[8][9][L], Dg[8][6][L];
   alignas(64) double vol[L], trDbar[L], bbar[3][8][L];
   for (int l = 0; l < L; ++l) {

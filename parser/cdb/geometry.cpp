@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/hex_geometry.hpp"
+
 namespace valsalva::cdb {
 
 namespace {
@@ -14,21 +16,13 @@ Point cross(const Point& a, const Point& b) {
 }
 double dot(const Point& a, const Point& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
-// Reference coordinates of the hexahedron's nodes.
-constexpr double kXi[8][3] = {{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1},
-                              {-1, -1, 1},  {1, -1, 1},  {1, 1, 1},  {-1, 1, 1}};
-
+// det of the Jacobian at (r, s, t), as the triple product of its columns dx/dr, dx/ds, dx/dt.
 double jacobian_at(const std::array<Point, 8>& x, double r, double s, double t) {
-  Point d[3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
-  for (int a = 0; a < 8; ++a) {
-    const double* q = kXi[a];
-    const double dn[3] = {q[0] * (1 + q[1] * s) * (1 + q[2] * t) / 8,
-                          q[1] * (1 + q[0] * r) * (1 + q[2] * t) / 8,
-                          q[2] * (1 + q[0] * r) * (1 + q[1] * s) / 8};
-    for (int k = 0; k < 3; ++k)
-      for (int c = 0; c < 3; ++c) d[k][c] += dn[k] * x[a][c];
-  }
-  return dot(cross(d[0], d[1]), d[2]);
+  double X[8][3], J[9];
+  for (int a = 0; a < 8; ++a)
+    for (int c = 0; c < 3; ++c) X[a][c] = x[a][c];
+  hex::jacobian(X, r, s, t, J);
+  return dot(cross({J[0], J[3], J[6]}, {J[1], J[4], J[7]}), {J[2], J[5], J[8]});
 }
 
 }  // namespace
@@ -38,7 +32,7 @@ double tet_volume(const Point& a, const Point& b, const Point& c, const Point& d
 }
 
 double trilinear_volume(const std::array<Point, 8>& x) {
-  const double g = 1.0 / std::sqrt(3.0);
+  const double g = hex::gauss_point();
   double v = 0;
   for (double r : {-g, g})
     for (double s : {-g, g})
@@ -48,7 +42,7 @@ double trilinear_volume(const std::array<Point, 8>& x) {
 
 std::array<double, 8> corner_jacobians(const std::array<Point, 8>& x) {
   std::array<double, 8> j{};
-  for (int a = 0; a < 8; ++a) j[a] = jacobian_at(x, kXi[a][0], kXi[a][1], kXi[a][2]);
+  for (int a = 0; a < 8; ++a) j[a] = jacobian_at(x, hex::kXi[a], hex::kEta[a], hex::kZeta[a]);
   return j;
 }
 
