@@ -240,6 +240,16 @@ deck::Curve& curve_of(Ref& r) {
   return r.deck->curves[static_cast<std::size_t>(r.index)];
 }
 
+/// "LCID, SIDR, ..., LCINT", for the messages that list the valid fields.
+const std::string& curve_field_names() {
+  static const std::string names = [] {
+    std::string s;
+    for (const auto& f : deck::kCurveHeader) s += (s.empty() ? "" : ", ") + std::string(f.name);
+    return s;
+  }();
+  return names;
+}
+
 /// curve:scale(fy [, fx]): multiplies the ordinates (and the abscissas by fx) of the points as given,
 /// so that SFO/SFA, even when they come from parameters, keep their meaning.
 int curve_scale(lua_State* L) {
@@ -345,7 +355,7 @@ int curve_index(lua_State* L) {
     }
   throw Error(fmt::format("*DEFINE_CURVE {} has no field {}; valid fields: {}, TITLE; methods: scale, points, "
                           "set_points, eval, id",
-                          c.id, k, deck::kCurveHeaderNames));
+                          c.id, k, curve_field_names()));
 }
 
 int curve_newindex(lua_State* L) {
@@ -364,7 +374,7 @@ int curve_newindex(lua_State* L) {
       std::erase_if(c.params, [&](const deck::ParamUse& u) { return u.field == field; });
       return 0;
     }
-  throw Error(fmt::format("*DEFINE_CURVE {} has no field {}; valid fields: {}, TITLE", c.id, k, deck::kCurveHeaderNames));
+  throw Error(fmt::format("*DEFINE_CURVE {} has no field {}; valid fields: {}, TITLE", c.id, k, curve_field_names()));
 }
 
 int curve_tostring(lua_State* L) {

@@ -158,7 +158,6 @@ inline constexpr std::array<CurveField, 8> kCurveHeader = {{{"LCID", true, 0},
                                                            {"OFFO", false, 0},
                                                            {"DATTYP", true, 0},
                                                            {"LCINT", true, 0}}};
-inline constexpr const char* kCurveHeaderNames = "LCID, SIDR, SFA, SFO, OFFA, OFFO, DATTYP, LCINT";
 
 struct Curve {
   Id id = 0;
