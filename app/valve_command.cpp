@@ -69,8 +69,8 @@ int write_deck(const DeckArgs& a, const std::string& command) {
     std::error_code ec;
     // Relative to the deck, unless the two share nothing but the root (the installed curves).
     const fs::path rel = fs::absolute(wf).lexically_normal().lexically_relative(out_dir.lexically_normal());
-    const auto depth = std::distance(out_dir.lexically_normal().relative_path().begin(),
-                                     out_dir.lexically_normal().relative_path().end());
+    const fs::path below_root = out_dir.lexically_normal().relative_path();  // one object: begin/end pair
+    const auto depth = std::distance(below_root.begin(), below_root.end());
     const bool via_root = std::count(rel.begin(), rel.end(), fs::path("..")) >= depth;
     o.waveform_include = (rel.empty() || via_root ? fs::absolute(wf).lexically_normal() : rel).generic_string();
 

@@ -421,7 +421,8 @@ std::string deck_header(const DeckOptions& opt, const ValveMesh& mesh) {
   h += "Run:    build/valsalva run decks/valve/" + c.name + ".k --out out/" + c.name + "\n";
   h += "Check:  build/valsalva check decks/valve/" + c.name + ".k\n";
   h += "Short:  build/valsalva run decks/valve/" + c.name + ".k --out out/" + c.name + "_short --tend 0.02\n";
-  h += "Writes: d3plot, glstat, valve_metrics.json, goa.csv, goa.svg (GOA over the pressures).\n\n";
+  h += "Writes: d3plot, glstat, valve_metrics.json, goa.csv, goa.svg (GOA over the pressures),\n";
+  h += "        goa_systole.svg (GOA over systole).\n\n";
   h += "The thesis's figures for this case (what this model's run is compared with in docs/valve.md;\n";
   h += "the curves here are synthetic, so the numbers are not expected to match one to one):\n";
   h += fmt::format("  GOA max                {}\n", num(c.goa_max_cm2, "cm^2"));

@@ -30,7 +30,8 @@ $
 $ Run:    build/valsalva run decks/valve/invitro_pericardial.k --out out/invitro_pericardial
 $ Check:  build/valsalva check decks/valve/invitro_pericardial.k
 $ Short:  build/valsalva run decks/valve/invitro_pericardial.k --out out/invitro_pericardial_short --tend 0.02
-$ Writes: d3plot, glstat, valve_metrics.json, goa.csv, goa.svg (GOA over the pressures).
+$ Writes: d3plot, glstat, valve_metrics.json, goa.csv, goa.svg (GOA over the pressures),
+$         goa_systole.svg (GOA over systole).
 $ 
 $ The thesis's figures for this case (what this model's run is compared with in docs/valve.md;
 $ the curves here are synthetic, so the numbers are not expected to match one to one):

@@ -130,3 +130,21 @@ TEST(Cli, OpenMpWaitsPassivelyUnlessTheUserChose) {
   EXPECT_EQ(policy("OMP_WAIT_POLICY=ACTIVE"), "ACTIVE\tunset\n");
   EXPECT_EQ(policy("GOMP_SPINCOUNT=300000"), "unset\t300000\n");
 }
+
+TEST(Cli, ValveDeckIncludesTheCurvesRelativeToTheDeck) {
+  // A deck beside a waveforms/ folder includes its curves as waveforms/<case>_curves.k (the form the
+  // committed decks use); the include path was once absolute because depth below the root was
+  // counted between iterators of two different temporaries.
+  vt::TempDir t("cli_valve_include");
+  const std::string file = "invivo_patient1_curves.k";
+  std::filesystem::create_directories(t.path / "decks" / "waveforms");
+  std::filesystem::copy_file(std::filesystem::path(VALSALVA_SOURCE_DIR) / "decks/valve/waveforms" / file,
+                             t.path / "decks" / "waveforms" / file);
+  const std::string deck = (t.path / "decks" / "p1.k").string();
+  auto r = vt::run_cli("valve deck --case invivo_patient1 -o " + deck);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string text = slurp(deck);
+  EXPECT_NE(text.find("*INCLUDE\nwaveforms/" + file + "\n"), std::string::npos);
+  auto check = vt::run_cli("check " + deck);
+  EXPECT_EQ(check.status, 0) << check.err;
+}
