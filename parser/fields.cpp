@@ -55,7 +55,7 @@ int split_card(std::string_view line, const std::vector<std::uint8_t>& widths, s
   return static_cast<int>(widths.size());
 }
 
-bool parse_real(std::string_view s, double& out) {
+bool parse_real(std::string_view s, double& out, bool* out_of_range) {
   s = trim(s);
   if (s.empty()) return false;
   // Fast path: the usual forms.
@@ -103,7 +103,10 @@ bool parse_real(std::string_view s, double& out) {
   const char* bb = buf.data();
   if (*bb == '+') ++bb;
   auto [p2, ec2] = std::from_chars(bb, buf.data() + buf.size(), out);
-  if (ec2 == std::errc::result_out_of_range) return false;
+  if (ec2 == std::errc::result_out_of_range) {
+    if (out_of_range) *out_of_range = p2 == buf.data() + buf.size();
+    return false;
+  }
   return ec2 == std::errc() && p2 == buf.data() + buf.size();
 }
 

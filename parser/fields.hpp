@@ -29,7 +29,7 @@ bool is_blank(std::string_view s);
 
 /// Parses a real: [+-]digits[.digits][exponent], exponent = [EeDd][+-]digits or [+-]digits
 /// (Fortran "2.5-1" = 0.25). Leading/trailing blanks allowed. Returns false if not a number.
-bool parse_real(std::string_view s, double& out);
+bool parse_real(std::string_view s, double& out, bool* out_of_range = nullptr);  ///< *out_of_range: a number no double holds
 /// Parses an integer field; reals with an integral value (1.0, 4.000E+00) are accepted. Returns
 /// false if not a number or not integral or out of the int64 range.
 bool parse_int(std::string_view s, std::int64_t& out);

@@ -852,8 +852,11 @@ class Reader {
         return true;
       }
       case FieldType::Real:
-        if (!parse_real(t, v.num)) {
-          error(b.file.index, l.no, fmt::format("{}: '{}' is not a number; expected a real", where(), std::string(t)));
+        if (bool too_large = false; !parse_real(t, v.num, &too_large)) {
+          error(b.file.index, l.no,
+                too_large ? fmt::format("{}: '{}' is out of range; expected a real of magnitude between 2.3e-308 and "
+                                        "1.7e308, or 0", where(), std::string(t))
+                          : fmt::format("{}: '{}' is not a number; expected a real", where(), std::string(t)));
           return false;
         }
         if (!std::isfinite(v.num)) {

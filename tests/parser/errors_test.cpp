@@ -86,7 +86,11 @@ TEST(Errors, NodeCoordinatesOutOfRange) {
             "bad.k:3: error: *NODE card 1 field Y: -2e+15 is out of range; expected a coordinate of magnitude at "
             "most 1e+15");
   EXPECT_EQ(first_error("*KEYWORD\n*NODE\n       1             0.0             0.0           1e400\n"),
-            "bad.k:3: error: *NODE card 1 field Z (columns 41-56): '1e400' is not a number; expected a real");
+            "bad.k:3: error: *NODE card 1 field Z (columns 41-56): '1e400' is out of range; expected a real of "
+            "magnitude between 2.3e-308 and 1.7e308, or 0");
+  EXPECT_EQ(first_error("*KEYWORD\n*NODE\n       1             0.0       -1.0D-400             0.0\n"),
+            "bad.k:3: error: *NODE card 1 field Y (columns 25-40): '-1.0D-400' is out of range; expected a real of "
+            "magnitude between 2.3e-308 and 1.7e308, or 0");
   EXPECT_EQ(first_error("*KEYWORD\n*NODE\n       1             nan             0.0             0.0\n"),
             "bad.k:3: error: *NODE card 1 field X (columns 9-24): 'nan' is not a number; expected a real");
   EXPECT_EQ(first_error("*KEYWORD\n*NODE\n       1          1.0e15             0.0             0.0\n"), "(no error)");
